@@ -133,6 +133,14 @@ impl PixelSampler {
     pub fn next_2d(&mut self) -> Vec2 {
         Vec2::new(self.next_1d(), self.next_1d())
     }
+
+    /// `n` stratified points in [0, 1)², multi-jittered with a fresh
+    /// pattern on each call: the n samples of one light at one point.
+    pub fn stratified_2d(&mut self, n: u32) -> impl Iterator<Item = Vec2> + use<> {
+        let pattern = hash4(self.pixel, self.sample as u64, self.dimension, self.seed) as u32;
+        self.dimension += 1;
+        (0..n).map(move |k| multi_jitter(k, n, pattern))
+    }
 }
 
 #[cfg(test)]

@@ -5,13 +5,15 @@
 //! with r_a the material's ambient reflectance, I_a the ambient light, E_i
 //! the irradiance light i delivers at normal incidence from wi, θ_i the angle
 //! between wi and the shading normal N, and V_i ∈ {0, 1} its visibility (a
-//! shadow ray from the surface to the light).
+//! shadow ray from the surface to the light). Lights with area enter through
+//! their radiance L: E_i cos θ_i becomes ∫ L cos θ_i dω, estimated by light
+//! and BRDF sampling combined ([`local_illumination`]).
 
 use glam::Vec3;
 
 use crate::brdf::Brdf;
 use crate::geometry::{Frame, Ray, offset_ray_origin};
-use crate::light::{AmbientLight, Light, Source};
+use crate::light::{AmbientLight, Light, Reached, Source};
 use crate::sampling::PixelSampler;
 use crate::scene::{Interaction, Material, Scene};
 use crate::spectrum::Spectrum;
@@ -62,6 +64,15 @@ pub fn visible(
 
 /// L_o towards `wo` (unit, world space, pointing away from the surface).
 ///
+/// Delta lights (point, directional, spot) are sampled once. A light with
+/// area (and the environment) is sampled with `light_samples` stratified
+/// points; with `mis`, as many BRDF samples are drawn and each strategy's
+/// estimate is weighted by the power heuristic (Veach 1997), so that glossy
+/// surfaces under large lights stay free of fireflies:
+///
+/// L ≈ 1/N Σ_k w_l f L cos θ / p_l + 1/N Σ_k w_f f L cos θ / p_f,
+/// w_l = p_l² / (p_l² + p_f²), w_f = p_f² / (p_l² + p_f²).
+///
 /// Surfaces are two-sided here: seen from behind, both normals are flipped
 /// towards the viewer. Light arriving from below the geometric surface
 /// (N_g · wi ≤ 0) does not count, whatever the shading normal says.
@@ -81,23 +92,103 @@ pub fn local_illumination(
     let model = &shading.materials[it.material as usize].model;
     let frame = Frame::from_normal(ns);
     let wo_local = frame.to_local(wo);
+    let n = scene.settings.light_samples;
+    let mis = scene.settings.mis && !model.is_delta();
     let mut l = shading.ambient.reflected(model.ambient_reflectance());
+    let mut any_area = false;
     for light in shading.lights {
-        let u = sampler.next_2d();
-        let Some(ls) = light.sample_li(it.p, u) else {
-            continue;
+        let (count, weighted) = if light.is_delta() {
+            (1, false)
+        } else {
+            any_area = true;
+            (n, mis)
         };
-        let cos = ns.dot(ls.wi);
-        if cos <= 0.0 || ng.dot(ls.wi) <= 0.0 {
-            continue;
-        }
-        let f = model.eval(frame.to_local(ls.wi), wo_local);
-        if f.is_black() || ls.value.is_black() {
-            continue;
-        }
-        if visible(scene, it, ng, ls.wi, ls.distance, rays) {
-            l += f * ls.value * (cos / ls.pdf);
+        for u in sampler.stratified_2d(count) {
+            let Some(ls) = light.sample_li(it.p, u) else {
+                continue;
+            };
+            let cos = ns.dot(ls.wi);
+            if cos <= 0.0 || ng.dot(ls.wi) <= 0.0 || ls.value.is_black() {
+                continue;
+            }
+            let wi_local = frame.to_local(ls.wi);
+            let f = model.eval(wi_local, wo_local);
+            if f.is_black() {
+                continue;
+            }
+            let w = if weighted {
+                power_heuristic(ls.pdf, model.pdf(wo_local, wi_local))
+            } else {
+                1.0
+            };
+            if visible(scene, it, ng, ls.wi, ls.distance, rays) {
+                l += f * ls.value * (cos * w / (ls.pdf * count as f32));
+            }
         }
     }
+    if mis && any_area {
+        l += brdf_sampled_emission(scene, shading, it, ng, &frame, wo_local, sampler, rays);
+    }
     l
+}
+
+/// The BRDF-sampling half of the MIS estimate: n directions drawn from f_r,
+/// each ray followed to the emitter it reaches (area lights from their front
+/// side), weighted by the power heuristic against the light's own sampling.
+#[allow(clippy::too_many_arguments)]
+fn brdf_sampled_emission(
+    scene: &Scene,
+    shading: &Shading,
+    it: &Interaction,
+    ng: Vec3,
+    frame: &Frame,
+    wo_local: Vec3,
+    sampler: &mut PixelSampler,
+    rays: &mut RayCount,
+) -> Spectrum {
+    let model = &shading.materials[it.material as usize].model;
+    let n = scene.settings.light_samples;
+    let o = offset_ray_origin(it.p, it.p_error, ng);
+    let mut l = Spectrum::BLACK;
+    for u in sampler.stratified_2d(n) {
+        let Some(s) = model.sample(wo_local, u) else {
+            continue;
+        };
+        let wi = frame.to_world(s.wi);
+        if wi.dot(ng) <= 0.0 || s.f.is_black() {
+            continue;
+        }
+        rays.0 += 1;
+        let (light, le, reached) = match scene.intersect(&Ray::new(o, wi), f32::INFINITY) {
+            Some(hit) => {
+                let Some(light) = scene.emitters[hit.object as usize] else {
+                    continue;
+                };
+                if hit.ng.dot(wi) >= 0.0 {
+                    continue; // the back of a one-sided emitter
+                }
+                let le = shading.materials[hit.material as usize].emission;
+                let reached = Reached::Surface {
+                    point: hit.p,
+                    normal: hit.ng,
+                };
+                (light, le, reached)
+            }
+            None => continue,
+        };
+        let pdf_light = shading.lights[light as usize].pdf_li(it.p, wi, reached);
+        let w = power_heuristic(s.pdf, pdf_light);
+        l += s.f * le * (s.wi.z * w / (s.pdf * n as f32));
+    }
+    l
+}
+
+/// The power heuristic with β = 2 for one sample of each strategy:
+/// w_a = p_a² / (p_a² + p_b²).
+pub fn power_heuristic(pdf_a: f32, pdf_b: f32) -> f32 {
+    let (a, b) = (pdf_a * pdf_a, pdf_b * pdf_b);
+    if a.is_infinite() {
+        return 1.0;
+    }
+    if a + b == 0.0 { 0.0 } else { a / (a + b) }
 }

@@ -17,7 +17,7 @@
 //! - scalars (roughness, exponent, a dielectric's n): unchanged.
 
 use crate::brdf::{CookTorrance, Fresnel, Lambert, Mirror, Model, Phong};
-use crate::light::{AmbientLight, DirectionalLight, PointLight, Source, SpotLight};
+use crate::light::{AmbientLight, AreaLight, DirectionalLight, PointLight, Source, SpotLight};
 use crate::scene::{Material, Scene};
 use crate::shade::Shading;
 use crate::spectrum::{Illuminant, Reflectance, Rgb, SampledWavelengths, Spectrum};
@@ -159,6 +159,10 @@ impl SpectralScene {
             Source::Spot(s) => Source::Spot(SpotLight {
                 intensity: sp.illuminant(s.intensity, w),
                 ..s.clone()
+            }),
+            Source::Area(a) => Source::Area(AreaLight {
+                radiance: sp.illuminant(a.radiance, w),
+                shape: a.shape.clone(),
             }),
         }));
         self.ambient = AmbientLight {

@@ -1,7 +1,8 @@
 //! Geometry: rays, orthonormal frames, bounding boxes, transforms and the
-//! ray–primitive intersection routines (sphere and watertight triangle).
+//! ray–primitive intersection routines (sphere, disk and watertight triangle).
 
 mod bounds;
+mod disk;
 mod frame;
 mod mesh;
 mod offset;
@@ -11,6 +12,7 @@ mod transform;
 mod triangle;
 
 pub use bounds::Bounds3;
+pub use disk::Disk;
 pub use frame::Frame;
 pub use mesh::Mesh;
 pub use offset::{gamma, offset_ray_origin};

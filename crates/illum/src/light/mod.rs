@@ -7,11 +7,13 @@
 //! r_a · I_a ([`AmbientLight`]).
 
 mod ambient;
+mod area;
 mod directional;
 mod point;
 mod spot;
 
 pub use ambient::AmbientLight;
+pub use area::{AreaLight, Emitter};
 pub use directional::DirectionalLight;
 pub use point::PointLight;
 pub use spot::SpotLight;
@@ -29,10 +31,19 @@ pub struct LightSample {
     /// shadow ray's length.
     pub distance: f32,
     /// Irradiance at normal incidence [W/m²] for delta lights; radiance
-    /// [W/(m² sr)] for lights with area (later capabilities).
+    /// [W/(m² sr)] for lights with area and the environment.
     pub value: Spectrum,
     /// Density of the sample per unit solid angle; 1 for delta lights.
     pub pdf: f32,
+}
+
+/// Where a ray from a shaded point in direction wi ended on a light.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Reached {
+    /// At a point of an emitting surface, with the surface's unit normal.
+    Surface { point: Vec3, normal: Vec3 },
+    /// Nowhere: it left the scene (the environment's radiance arrives).
+    Infinity,
 }
 
 /// The unit direction from `p` towards `position`, the distance and its
@@ -52,6 +63,13 @@ pub trait Light {
     /// A sample of the light as seen from `p`, from uniform numbers `u`.
     fn sample_li(&self, p: Vec3, u: Vec2) -> Option<LightSample>;
 
+    /// The density per unit solid angle with which [`Light::sample_li`] from
+    /// `p` returns the direction `wi` that `reached` the light; 0 for delta
+    /// lights (no other strategy can find them), which keep this default.
+    fn pdf_li(&self, _p: Vec3, _wi: Vec3, _reached: Reached) -> f32 {
+        0.0
+    }
+
     /// Total emitted power Φ [W].
     fn power(&self) -> Spectrum;
 
@@ -66,6 +84,7 @@ pub enum Source {
     Point(PointLight),
     Directional(DirectionalLight),
     Spot(SpotLight),
+    Area(AreaLight),
 }
 
 /// Forwards a method call to the light inside.
@@ -75,6 +94,7 @@ macro_rules! each_light {
             Source::Point($l) => $call,
             Source::Directional($l) => $call,
             Source::Spot($l) => $call,
+            Source::Area($l) => $call,
         }
     };
 }
@@ -83,6 +103,11 @@ impl Light for Source {
     #[inline]
     fn sample_li(&self, p: Vec3, u: Vec2) -> Option<LightSample> {
         each_light!(self, l => l.sample_li(p, u))
+    }
+
+    #[inline]
+    fn pdf_li(&self, p: Vec3, wi: Vec3, reached: Reached) -> f32 {
+        each_light!(self, l => l.pdf_li(p, wi, reached))
     }
 
     fn power(&self) -> Spectrum {

@@ -18,8 +18,8 @@ use glam::Vec3;
 
 use crate::brdf::Model;
 use crate::error::{Error, Result};
-use crate::geometry::{Mesh, Ray, Sphere, gamma};
-use crate::light::{AmbientLight, Source};
+use crate::geometry::{Disk, Mesh, Ray, Sphere, gamma};
+use crate::light::{AmbientLight, AreaLight, Emitter, Source};
 use crate::spectrum::Spectrum;
 use crate::trace::bvh::{Bvh, Primitive, Shape};
 
@@ -54,7 +54,16 @@ pub struct RenderSettings {
     pub output: Option<std::path::PathBuf>,
     /// Render at sampled wavelengths instead of in RGB (`crate::spectral`).
     pub spectral: bool,
+    /// Stratified samples per area or environment light (and as many BRDF
+    /// samples for multiple importance sampling) at each shaded point.
+    pub light_samples: u32,
+    /// Combine light and BRDF sampling by multiple importance sampling (the
+    /// power heuristic); else sample lights only.
+    pub mis: bool,
 }
+
+/// Largest accepted light samples per shaded point.
+pub const MAX_LIGHT_SAMPLES: u32 = 4096;
 
 /// Largest accepted samples per pixel.
 pub const MAX_SPP: u32 = 1 << 20;
@@ -68,6 +77,8 @@ impl Default for RenderSettings {
             max_depth: 8,
             output: None,
             spectral: false,
+            light_samples: 1,
+            mis: true,
         }
     }
 }
@@ -86,6 +97,7 @@ pub struct Material {
 pub enum Geometry {
     Mesh(Mesh),
     Sphere(Sphere),
+    Disk(Disk),
 }
 
 /// A shape with its material.
@@ -106,6 +118,8 @@ pub struct Interaction {
     /// Shading unit normal (interpolated vertex normals), same side as `ng`.
     pub ns: Vec3,
     pub material: u32,
+    /// The object hit (an index into [`Scene::objects`]).
+    pub object: u32,
     pub t: f32,
 }
 
@@ -118,6 +132,9 @@ pub struct Scene {
     pub lights: Vec<Source>,
     pub ambient: AmbientLight,
     pub objects: Vec<Object>,
+    /// For each object, the area light it is (an index into `lights`), if
+    /// its material emits.
+    pub emitters: Vec<Option<u32>>,
     pub bvh: Bvh,
 }
 
@@ -211,12 +228,13 @@ pub fn parse_material(snippet: &str, origin: &Path) -> Result<Material> {
 }
 
 impl Scene {
-    /// Assembles a scene and builds its BVH over all objects.
+    /// Assembles a scene and builds its BVH over all objects. Every object
+    /// with an emitting material becomes an area light, appended to `lights`.
     pub fn new(
         camera: Camera,
         settings: RenderSettings,
         materials: Vec<Material>,
-        lights: Vec<Source>,
+        mut lights: Vec<Source>,
         ambient: AmbientLight,
         objects: Vec<Object>,
     ) -> Self {
@@ -233,9 +251,35 @@ impl Scene {
                     geometry: g as u32,
                     index: 0,
                 }),
+                Geometry::Disk(d) => prims.push(Primitive {
+                    shape: Shape::Disk(*d),
+                    geometry: g as u32,
+                    index: 0,
+                }),
             }
         }
         let bvh = Bvh::build(prims);
+        let emitters = objects
+            .iter()
+            .map(|obj| {
+                let radiance = materials[obj.material as usize].emission;
+                if radiance.is_black() {
+                    return None;
+                }
+                let shape = match &obj.geometry {
+                    Geometry::Mesh(m) => Emitter::triangles(
+                        (0..m.triangle_count()).map(|i| m.triangle(i)).collect(),
+                    )?,
+                    Geometry::Sphere(s) => Emitter::Sphere(*s),
+                    Geometry::Disk(d) => Emitter::Disk(*d),
+                };
+                lights.push(Source::Area(AreaLight {
+                    radiance,
+                    shape: std::sync::Arc::new(shape),
+                }));
+                Some(lights.len() as u32 - 1)
+            })
+            .collect();
         Self {
             camera,
             settings,
@@ -243,6 +287,7 @@ impl Scene {
             lights,
             ambient,
             objects,
+            emitters,
             bvh,
         }
     }
@@ -269,6 +314,12 @@ impl Scene {
                 let p = s.center + s.radius * n;
                 (p, gamma(5) * p.abs(), n, n)
             }
+            Geometry::Disk(d) => {
+                // Back onto the plane: remove the error of o + t·d along n.
+                let p = ray.at(hit.t);
+                let p = p - (p - d.center).dot(d.normal) * d.normal;
+                (p, gamma(6) * (p.abs() + d.center.abs()), d.normal, d.normal)
+            }
         };
         Some(Interaction {
             p,
@@ -276,6 +327,7 @@ impl Scene {
             ng,
             ns,
             material: obj.material,
+            object: hit.geometry,
             t: hit.t,
         })
     }
@@ -290,7 +342,7 @@ impl Scene {
             .iter()
             .map(|o| match &o.geometry {
                 Geometry::Mesh(m) => m.triangle_count(),
-                Geometry::Sphere(_) => 0,
+                Geometry::Sphere(_) | Geometry::Disk(_) => 0,
             })
             .sum()
     }

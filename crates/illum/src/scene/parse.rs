@@ -7,9 +7,11 @@ use glam::Vec3;
 
 use super::doc::{self, Value};
 use super::reader::{Field, Source, Table};
-use super::{Camera, Geometry, MAX_SPP, Object, RenderSettings, RendererKind, Scene};
+use super::{
+    Camera, Geometry, MAX_LIGHT_SAMPLES, MAX_SPP, Object, RenderSettings, RendererKind, Scene,
+};
 use crate::error::Result;
-use crate::geometry::{Mesh, Sphere, Transform};
+use crate::geometry::{Disk, Mesh, Sphere, Transform};
 use crate::light::{AmbientLight, DirectionalLight, PointLight, Source as LightSource, SpotLight};
 
 pub(super) fn parse(
@@ -126,7 +128,16 @@ fn resolution(f: &Field) -> Result<(u32, u32)> {
 }
 
 fn render(t: &Table) -> Result<RenderSettings> {
-    t.only(&["renderer", "spp", "seed", "max_depth", "output", "spectral"])?;
+    t.only(&[
+        "renderer",
+        "spp",
+        "seed",
+        "max_depth",
+        "output",
+        "spectral",
+        "light_samples",
+        "mis",
+    ])?;
     let mut s = RenderSettings::default();
     if let Some(f) = t.get("renderer") {
         let name = f.str()?;
@@ -148,6 +159,12 @@ fn render(t: &Table) -> Result<RenderSettings> {
     }
     if let Some(f) = t.get("spectral") {
         s.spectral = f.bool()?;
+    }
+    if let Some(f) = t.get("light_samples") {
+        s.light_samples = f.integer(1, MAX_LIGHT_SAMPLES as i64)? as u32;
+    }
+    if let Some(f) = t.get("mis") {
+        s.mis = f.bool()?;
     }
     if let Some(f) = t.get("output") {
         let out = f.str()?;
@@ -301,6 +318,14 @@ fn shape(
         None => Transform::IDENTITY,
     };
     let positive = |x: f64| x > 0.0;
+    let uniform_scale = || {
+        transform.uniform_scale().ok_or_else(|| {
+            transform_field
+                .as_ref()
+                .expect("non-identity")
+                .error("this shape takes only uniform scale")
+        })
+    };
     let geometry = match kind.str()? {
         "sphere" => {
             t.only(&["type", "material", "transform", "center", "radius"])?;
@@ -308,15 +333,29 @@ fn shape(
             let radius = t
                 .require("radius")?
                 .number_where(positive, "the radius must be positive")?;
-            let scale = transform.uniform_scale().ok_or_else(|| {
-                transform_field
-                    .as_ref()
-                    .expect("non-identity")
-                    .error("a sphere takes only uniform scale")
-            })?;
             Geometry::Sphere(Sphere {
                 center: transform.point(center),
-                radius: radius * scale,
+                radius: radius * uniform_scale()?,
+            })
+        }
+        "disk" => {
+            t.only(&[
+                "type",
+                "material",
+                "transform",
+                "center",
+                "normal",
+                "radius",
+            ])?;
+            let center = t.get("center").map_or(Ok(Vec3::ZERO), |f| f.vec3())?;
+            let normal = unit(&t.require("normal")?)?;
+            let radius = t
+                .require("radius")?
+                .number_where(positive, "the radius must be positive")?;
+            Geometry::Disk(Disk {
+                center: transform.point(center),
+                normal: transform.normal(normal),
+                radius: radius * uniform_scale()?,
             })
         }
         "quad" => {
@@ -351,7 +390,7 @@ fn shape(
         }
         other => {
             return Err(kind.error(format!(
-                "unknown shape type `{other}`; expected one of: sphere, quad, box, mesh"
+                "unknown shape type `{other}`; expected one of: sphere, disk, quad, box, mesh"
             )));
         }
     };
@@ -497,7 +536,9 @@ material = "grey"
             s.materials[0].model.ambient_reflectance(),
             Spectrum::gray(0.5)
         );
-        assert_eq!(s.lights.len(), 1);
+        // The point light, then the emitting shape as an area light.
+        assert_eq!(s.lights.len(), 2);
+        assert!(matches!(s.lights[1], LightSource::Area(_)));
         assert_eq!(s.ambient.intensity, Spectrum::gray(0.25));
         // Sphere: centre (0,1,0) scaled by 2 then moved by +x: (1, 2, 0), radius 1.
         let Geometry::Sphere(sp) = &s.objects[0].geometry else {
@@ -667,7 +708,7 @@ material = "grey"
         assert!(msg.contains("defined twice"), "{msg}");
         let (_, _, field, msg) = error_with(35, "type = \"cone\"");
         assert_eq!(field, "shape[0].type");
-        assert!(msg.contains("sphere, quad, box, mesh"), "{msg}");
+        assert!(msg.contains("sphere, disk, quad, box, mesh"), "{msg}");
         let (_, _, field, msg) = error_with(57, "file = \"missing.obj\"");
         assert_eq!(field, "shape[3].file");
         assert!(msg.contains("missing.obj"), "{msg}");

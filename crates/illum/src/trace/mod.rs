@@ -5,3 +5,6 @@
 
 pub mod bvh;
 pub mod direct;
+
+#[cfg(test)]
+mod area_light_tests;

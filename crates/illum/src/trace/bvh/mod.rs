@@ -10,7 +10,7 @@ mod traverse;
 
 use glam::Vec3;
 
-use crate::geometry::{Bounds3, Ray, RayPrecomp, Sphere, intersect_triangle};
+use crate::geometry::{Bounds3, Disk, Ray, RayPrecomp, Sphere, intersect_triangle};
 
 /// The geometric shape of a primitive, stored by value in leaf order so that
 /// traversal touches contiguous memory.
@@ -18,6 +18,7 @@ use crate::geometry::{Bounds3, Ray, RayPrecomp, Sphere, intersect_triangle};
 pub enum Shape {
     Triangle([Vec3; 3]),
     Sphere(Sphere),
+    Disk(Disk),
 }
 
 /// A primitive with the ids that lead back to the scene: `geometry` is the
@@ -37,6 +38,7 @@ impl Primitive {
                 min: s.center - Vec3::splat(s.radius),
                 max: s.center + Vec3::splat(s.radius),
             },
+            Shape::Disk(d) => d.bounds(),
         }
     }
 
@@ -49,6 +51,7 @@ impl Primitive {
                 (h.t, h.b)
             }
             Shape::Sphere(s) => (s.intersect(ray, t_max)?, [1.0, 0.0, 0.0]),
+            Shape::Disk(d) => (d.intersect(ray, t_max)?, [1.0, 0.0, 0.0]),
         };
         Some(Hit {
             t,
@@ -66,7 +69,7 @@ pub struct Hit {
     pub t: f32,
     pub geometry: u32,
     pub index: u32,
-    /// Barycentric weights of the triangle's vertices (unused for spheres).
+    /// Barycentric weights of the triangle's vertices (unused for spheres and disks).
     pub b: [f32; 3],
 }
 
