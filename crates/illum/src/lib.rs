@@ -20,6 +20,7 @@
 //!   ([`sampling`]), so images are bit-identical for any thread count.
 
 pub mod brdf;
+pub mod distribution;
 pub mod error;
 pub mod film;
 pub mod geometry;

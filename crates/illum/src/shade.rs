@@ -13,7 +13,7 @@ use glam::Vec3;
 
 use crate::brdf::Brdf;
 use crate::geometry::{Frame, Ray, offset_ray_origin};
-use crate::light::{AmbientLight, Light, Reached, Source};
+use crate::light::{AmbientLight, EnvironmentLight, Light, Reached, Source};
 use crate::sampling::PixelSampler;
 use crate::scene::{Interaction, Material, Scene};
 use crate::spectrum::Spectrum;
@@ -174,13 +174,28 @@ fn brdf_sampled_emission(
                 };
                 (light, le, reached)
             }
-            None => continue,
+            None => match environment(scene, shading) {
+                Some((light, sky)) => (light, sky.radiance(wi), Reached::Infinity),
+                None => continue,
+            },
         };
         let pdf_light = shading.lights[light as usize].pdf_li(it.p, wi, reached);
         let w = power_heuristic(s.pdf, pdf_light);
         l += s.f * le * (s.wi.z * w / (s.pdf * n as f32));
     }
     l
+}
+
+/// The scene's environment light in `shading`, with its index.
+pub fn environment<'a>(
+    scene: &Scene,
+    shading: &Shading<'a>,
+) -> Option<(u32, &'a EnvironmentLight)> {
+    let i = scene.environment?;
+    match &shading.lights[i as usize] {
+        Source::Environment(e) => Some((i, e)),
+        _ => unreachable!("scene.environment indexes the environment light"),
+    }
 }
 
 /// The power heuristic with β = 2 for one sample of each strategy:

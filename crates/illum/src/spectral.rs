@@ -9,7 +9,7 @@
 //!
 //! - reflectances (ρ, r_a, r_d, r_s, F₀): Smits' uplift ([`Reflectance`]);
 //! - emitted radiance and light intensities: D65 tinted by the uplift
-//!   ([`Illuminant`]);
+//!   ([`Illuminant`]); an environment map's texels when they are looked up;
 //! - a measured metal's η + iκ: its tables at each λ — the course's
 //!   r_s(λ, α), evaluated per wavelength;
 //! - an explicit η, κ per channel: the uplift scaled like an illuminant
@@ -17,7 +17,9 @@
 //! - scalars (roughness, exponent, a dielectric's n): unchanged.
 
 use crate::brdf::{CookTorrance, Fresnel, Lambert, Mirror, Model, Phong};
-use crate::light::{AmbientLight, AreaLight, DirectionalLight, PointLight, Source, SpotLight};
+use crate::light::{
+    AmbientLight, AreaLight, DirectionalLight, EnvironmentLight, PointLight, Source, SpotLight,
+};
 use crate::scene::{Material, Scene};
 use crate::shade::Shading;
 use crate::spectrum::{Illuminant, Reflectance, Rgb, SampledWavelengths, Spectrum};
@@ -163,6 +165,10 @@ impl SpectralScene {
             Source::Area(a) => Source::Area(AreaLight {
                 radiance: sp.illuminant(a.radiance, w),
                 shape: a.shape.clone(),
+            }),
+            Source::Environment(e) => Source::Environment(EnvironmentLight {
+                wavelengths: Some(*w),
+                ..e.clone()
             }),
         }));
         self.ambient = AmbientLight {

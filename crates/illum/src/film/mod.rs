@@ -4,8 +4,10 @@
 //! Samples that are not finite (NaN or ±∞) are never accumulated; they are
 //! counted instead, so no image ever holds a NaN or infinite pixel.
 
+mod read;
 mod write;
 
+pub use read::{Image, decode_exr, decode_image, decode_pfm, read_image};
 pub use write::{OutputOptions, write};
 
 use crate::spectrum::Rgb;

@@ -18,19 +18,19 @@ use std::sync::Arc;
 use glam::{Vec2, Vec3};
 
 use super::{Light, LightSample, Reached};
+use crate::distribution::Distribution1D;
 use crate::geometry::{Disk, Frame, Sphere};
 use crate::radiometry::solid_angle_density_from_area;
-use crate::sampling::ONE_MINUS_EPSILON;
 use crate::spectrum::Spectrum;
 
 /// The shape of an area light, in world space.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Emitter {
-    /// Triangles, each facing (p1 − p0) × (p2 − p0), with the cumulative
-    /// share of the area up to and including each.
+    /// Triangles, each facing (p1 − p0) × (p2 − p0), drawn in proportion
+    /// to their areas.
     Triangles {
         triangles: Vec<[Vec3; 3]>,
-        cdf: Vec<f32>,
+        by_area: Distribution1D,
         area: f32,
     },
     /// Emits outwards.
@@ -42,19 +42,15 @@ pub enum Emitter {
 impl Emitter {
     /// Triangles as an emitter; `None` when their area is zero.
     pub fn triangles(triangles: Vec<[Vec3; 3]>) -> Option<Self> {
-        let mut cdf = Vec::with_capacity(triangles.len());
-        let mut sum = 0.0f64;
-        for [p0, p1, p2] in &triangles {
-            sum += 0.5 * (*p1 - *p0).cross(*p2 - *p0).length() as f64;
-            cdf.push(sum);
-        }
-        if !(sum > 0.0 && sum.is_finite()) {
-            return None;
-        }
+        let areas: Vec<f32> = triangles
+            .iter()
+            .map(|[p0, p1, p2]| 0.5 * (*p1 - *p0).cross(*p2 - *p0).length())
+            .collect();
+        let area = areas.iter().map(|&a| a as f64).sum::<f64>() as f32;
         Some(Self::Triangles {
+            by_area: Distribution1D::new(areas)?,
             triangles,
-            cdf: cdf.iter().map(|&c| (c / sum) as f32).collect(),
-            area: sum as f32,
+            area,
         })
     }
 
@@ -90,13 +86,11 @@ impl AreaLight {
         match &*self.shape {
             Emitter::Triangles {
                 triangles,
-                cdf,
+                by_area,
                 area,
             } => {
                 // Pick a triangle with u.x, then reuse what is left of u.x.
-                let i = cdf.partition_point(|&c| c <= u.x).min(cdf.len() - 1);
-                let lo = if i == 0 { 0.0 } else { cdf[i - 1] };
-                let ux = ((u.x - lo) / (cdf[i] - lo)).clamp(0.0, ONE_MINUS_EPSILON);
+                let (i, _, ux) = by_area.sample_discrete(u.x);
                 let [p0, p1, p2] = triangles[i];
                 // Uniform on the triangle: barycentrics (1 − √u, √u (1 − v), √u v).
                 let s = ux.sqrt();

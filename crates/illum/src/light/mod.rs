@@ -9,12 +9,14 @@
 mod ambient;
 mod area;
 mod directional;
+mod environment;
 mod point;
 mod spot;
 
 pub use ambient::AmbientLight;
 pub use area::{AreaLight, Emitter};
 pub use directional::DirectionalLight;
+pub use environment::{EnvironmentLight, EnvironmentMap, direction_to_uv, uv_to_direction};
 pub use point::PointLight;
 pub use spot::SpotLight;
 
@@ -85,6 +87,7 @@ pub enum Source {
     Directional(DirectionalLight),
     Spot(SpotLight),
     Area(AreaLight),
+    Environment(EnvironmentLight),
 }
 
 /// Forwards a method call to the light inside.
@@ -95,6 +98,7 @@ macro_rules! each_light {
             Source::Directional($l) => $call,
             Source::Spot($l) => $call,
             Source::Area($l) => $call,
+            Source::Environment($l) => $call,
         }
     };
 }

@@ -135,15 +135,17 @@ pub struct Scene {
     /// For each object, the area light it is (an index into `lights`), if
     /// its material emits.
     pub emitters: Vec<Option<u32>>,
+    /// The environment light, if any (an index into `lights`).
+    pub environment: Option<u32>,
     pub bvh: Bvh,
 }
 
 /// The built-in default scene, shown by `illum render` without a file.
 pub const DEFAULT_SCENE: &str = include_str!("../../../../scenes/default.toml");
 /// Files the default scene refers to, embedded in the binary.
-const DEFAULT_FILES: &[(&str, &str)] = &[(
+const DEFAULT_FILES: &[(&str, &[u8])] = &[(
     "meshes/vase.obj",
-    include_str!("../../../../scenes/meshes/vase.obj"),
+    include_bytes!("../../../../scenes/meshes/vase.obj"),
 )];
 
 /// Loads a scene file. Meshes are found relative to the file's folder.
@@ -153,7 +155,10 @@ pub fn load(path: &Path) -> Result<Scene> {
         source,
     })?;
     let dir = path.parent().unwrap_or(Path::new("."));
-    parse::parse(&text, path, &|rel| load_obj(&dir.join(rel)))
+    parse::parse(&text, path, &|rel| {
+        let p = dir.join(rel);
+        std::fs::read(&p).map_err(|e| format!("cannot open {}: {e}", p.display()))
+    })
 }
 
 /// The built-in default scene.
@@ -162,23 +167,23 @@ pub fn default_scene() -> Result<Scene> {
         DEFAULT_SCENE,
         Path::new("<built-in default scene>"),
         &|rel| {
-            let (_, text) = DEFAULT_FILES
+            let (_, bytes) = DEFAULT_FILES
                 .iter()
                 .find(|(name, _)| Path::new(name) == rel)
                 .ok_or_else(|| format!("no built-in file {}", rel.display()))?;
-            obj::parse_obj(text.as_bytes())
+            Ok(bytes.to_vec())
         },
     )
 }
 
-/// Parses scene text; `file` names it in errors, `read_mesh` loads the OBJ
+/// Reads the bytes of a file a scene refers to (an OBJ mesh, an environment
+/// map) by its path as written in the scene; the error is a message.
+pub type ReadFile<'a> = &'a dyn Fn(&Path) -> Result<Vec<u8>, String>;
+
+/// Parses scene text; `file` names it in errors, `read_file` reads the
 /// files it refers to.
-pub fn parse_str(
-    text: &str,
-    file: &Path,
-    read_mesh: &dyn Fn(&Path) -> Result<Mesh, String>,
-) -> Result<Scene> {
-    parse::parse(text, file, read_mesh)
+pub fn parse_str(text: &str, file: &Path, read_file: ReadFile) -> Result<Scene> {
+    parse::parse(text, file, read_file)
 }
 
 /// Reads one material from the keys of a `[[material]]` table written
@@ -280,6 +285,17 @@ impl Scene {
                 Some(lights.len() as u32 - 1)
             })
             .collect();
+        let radius = match bvh.bounds() {
+            b if b.is_empty() => 0.0,
+            b => 0.5 * b.extent().length(),
+        };
+        let mut environment = None;
+        for (i, light) in lights.iter_mut().enumerate() {
+            if let Source::Environment(e) = light {
+                e.scene_radius = radius;
+                environment = Some(i as u32);
+            }
+        }
         Self {
             camera,
             settings,
@@ -288,6 +304,7 @@ impl Scene {
             ambient,
             objects,
             emitters,
+            environment,
             bvh,
         }
     }

@@ -2,23 +2,27 @@
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use glam::Vec3;
 
+use super::ReadFile;
 use super::doc::{self, Value};
+use super::obj::parse_obj;
 use super::reader::{Field, Source, Table};
 use super::{
     Camera, Geometry, MAX_LIGHT_SAMPLES, MAX_SPP, Object, RenderSettings, RendererKind, Scene,
 };
 use crate::error::Result;
+use crate::film::decode_image;
 use crate::geometry::{Disk, Mesh, Sphere, Transform};
-use crate::light::{AmbientLight, DirectionalLight, PointLight, Source as LightSource, SpotLight};
+use crate::light::{
+    AmbientLight, DirectionalLight, EnvironmentLight, EnvironmentMap, PointLight,
+    Source as LightSource, SpotLight,
+};
+use crate::spectrum::Spectrum;
 
-pub(super) fn parse(
-    text: &str,
-    file: &Path,
-    read_mesh: &dyn Fn(&Path) -> Result<Mesh, String>,
-) -> Result<Scene> {
+pub(super) fn parse(text: &str, file: &Path, read_file: ReadFile) -> Result<Scene> {
     let src = Source { file, text };
     let root = doc::parse(text).map_err(|e| {
         let span = e.span().unwrap_or(0..0);
@@ -51,15 +55,26 @@ pub(super) fn parse(
     }
     let mut lights = Vec::new();
     let mut ambient = AmbientLight::default();
+    let mut environment = None;
     for t in list(&top, "light")? {
-        match light(&t)? {
-            Light::Source(l) => lights.push(l),
+        match light(&t, read_file)? {
+            Light::Source(l) => {
+                if matches!(l, LightSource::Environment(_)) {
+                    if environment.is_some() {
+                        return Err(t
+                            .require("type")?
+                            .error("a scene has at most one environment light"));
+                    }
+                    environment = Some(());
+                }
+                lights.push(l)
+            }
             Light::Ambient(a) => ambient.intensity += a.intensity,
         }
     }
     let mut objects = Vec::new();
     for t in list(&top, "shape")? {
-        objects.push(shape(&t, &by_name, read_mesh)?);
+        objects.push(shape(&t, &by_name, read_file)?);
     }
     Ok(Scene::new(
         camera, settings, materials, lights, ambient, objects,
@@ -181,7 +196,7 @@ enum Light {
     Ambient(AmbientLight),
 }
 
-fn light(t: &Table) -> Result<Light> {
+fn light(t: &Table, read_file: ReadFile) -> Result<Light> {
     let kind = t.require("type")?;
     let light = match kind.str()? {
         "point" => {
@@ -275,6 +290,31 @@ fn light(t: &Table) -> Result<Light> {
                 cos_outer: outer.to_radians().cos(),
             }))
         }
+        "environment" => {
+            t.only(&["type", "radiance", "map"])?;
+            let scale = match t.get("radiance") {
+                Some(f) => f.color(None)?,
+                None => Spectrum::WHITE,
+            };
+            let map = match t.get("map") {
+                Some(f) => {
+                    let rel = Path::new(f.str()?);
+                    let image = read_file(rel)
+                        .and_then(|bytes| decode_image(&bytes, rel))
+                        .map_err(|e| f.error(e))?;
+                    let map = EnvironmentMap::new(&image)
+                        .map_err(|e| f.error(format!("{}: {e}", rel.display())))?;
+                    Some(Arc::new(map))
+                }
+                None => None,
+            };
+            Light::Source(LightSource::Environment(EnvironmentLight {
+                scale,
+                map,
+                scene_radius: 0.0,
+                wavelengths: None,
+            }))
+        }
         "ambient" => {
             t.only(&["type", "intensity"])?;
             let intensity = t.require("intensity")?.color(None)?;
@@ -282,7 +322,7 @@ fn light(t: &Table) -> Result<Light> {
         }
         other => {
             return Err(kind.error(format!(
-                "unknown light type `{other}`; expected one of: point, directional, spot, ambient"
+                "unknown light type `{other}`; expected one of: point, directional, spot, environment, ambient"
             )));
         }
     };
@@ -296,11 +336,7 @@ fn unit(f: &Field) -> Result<Vec3> {
         .ok_or_else(|| f.error("must not be the zero vector"))
 }
 
-fn shape(
-    t: &Table,
-    materials: &HashMap<String, u32>,
-    read_mesh: &dyn Fn(&Path) -> Result<Mesh, String>,
-) -> Result<Object> {
+fn shape(t: &Table, materials: &HashMap<String, u32>, read_file: ReadFile) -> Result<Object> {
     let kind = t.require("type")?;
     let material_field = t.require("material")?;
     let material_name = material_field.str()?;
@@ -385,7 +421,9 @@ fn shape(
             t.only(&["type", "material", "transform", "file"])?;
             let file_field = t.require("file")?;
             let rel = Path::new(file_field.str()?);
-            let mesh = read_mesh(rel).map_err(|e| file_field.error(e))?;
+            let mesh = read_file(rel)
+                .and_then(|bytes| parse_obj(&bytes).map_err(|e| format!("{}: {e}", rel.display())))
+                .map_err(|e| file_field.error(e))?;
             Geometry::Mesh(mesh.transformed(&transform))
         }
         other => {
@@ -490,7 +528,7 @@ material = "grey"
     fn load(text: &str) -> Result<Scene> {
         parse(text, Path::new("scene.toml"), &|p| {
             if p == Path::new("tri.obj") {
-                Ok(Mesh::quad(Vec3::ZERO, Vec3::X, Vec3::Y))
+                Ok(b"v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n".to_vec())
             } else {
                 Err(format!(
                     "cannot open {}: No such file or directory",

@@ -1,7 +1,8 @@
 //! The direct renderer: one camera ray per sample, the closest hit, and the
 //! local illumination model there ([`crate::shade`]) with shadow rays for the
 //! visibility term. Emitting surfaces seen directly show their radiance L_e
-//! (from the front side); rays that leave the scene see black. A perfect
+//! (from the front side); rays that leave the scene see the environment
+//! light's radiance, or black. A perfect
 //! mirror (a delta BRDF) reflects what its mirror ray sees, recursively
 //! (Whitted 1980), up to `max_depth` path segments (1: only what the camera
 //! ray hits; each mirror bounce adds one).
@@ -13,7 +14,7 @@ use crate::brdf::Brdf;
 use crate::geometry::{Frame, Ray, offset_ray_origin};
 use crate::sampling::PixelSampler;
 use crate::scene::Scene;
-use crate::shade::{RayCount, Shading, local_illumination};
+use crate::shade::{RayCount, Shading, environment, local_illumination};
 use crate::spectrum::Spectrum;
 
 /// The radiance arriving along the camera ray, −d.
@@ -30,6 +31,9 @@ pub fn radiance(
     for segment in 1..=scene.settings.max_depth {
         rays.0 += 1;
         let Some(it) = scene.intersect(&ray, f32::INFINITY) else {
+            if let Some((_, sky)) = environment(scene, shading) {
+                l += weight * sky.radiance(ray.d.normalize());
+            }
             break;
         };
         let wo = -ray.d.normalize();

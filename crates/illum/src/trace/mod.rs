@@ -8,3 +8,5 @@ pub mod direct;
 
 #[cfg(test)]
 mod area_light_tests;
+#[cfg(test)]
+mod environment_tests;

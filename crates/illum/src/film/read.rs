@@ -1,0 +1,170 @@
+//! Reading linear float RGB images: OpenEXR (the first RGB(A) layer) and
+//! portable float maps, for environment maps and image comparison.
+
+use std::path::Path;
+
+/// A linear RGB image, rows from the top.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Image {
+    pub width: usize,
+    pub height: usize,
+    pub pixels: Vec<[f32; 3]>,
+}
+
+/// Reads an `.exr` or `.pfm` file (by its extension); the error names the file.
+pub fn read_image(path: &Path) -> Result<Image, String> {
+    let bytes = std::fs::read(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+    decode_image(&bytes, path).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Decodes the bytes of an image whose format `name`'s extension gives.
+pub fn decode_image(bytes: &[u8], name: &Path) -> Result<Image, String> {
+    let ext = name
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    match ext.as_deref() {
+        Some("exr") => decode_exr(bytes),
+        Some("pfm") => decode_pfm(bytes),
+        _ => Err("unknown image format; the extension must be .exr or .pfm".into()),
+    }
+}
+
+/// The first layer with R, G and B channels of an OpenEXR file.
+pub fn decode_exr(bytes: &[u8]) -> Result<Image, String> {
+    use exr::prelude::*;
+    let img = read()
+        .no_deep_data()
+        .largest_resolution_level()
+        .rgba_channels(
+            |res, _| (res.width(), vec![[0f32; 3]; res.width() * res.height()]),
+            |(w, px): &mut (usize, Vec<[f32; 3]>), pos, (r, g, b, _a): (f32, f32, f32, f32)| {
+                px[pos.y() * *w + pos.x()] = [r, g, b]
+            },
+        )
+        .first_valid_layer()
+        .all_attributes()
+        .from_buffered(std::io::Cursor::new(bytes))
+        .map_err(|e| format!("cannot read the EXR image: {e}"))?;
+    let size = img.layer_data.size;
+    let (_, pixels) = img.layer_data.channel_data.pixels;
+    Ok(self::Image {
+        width: size.width(),
+        height: size.height(),
+        pixels,
+    })
+}
+
+/// A portable float map: `PF` (RGB) or `Pf` (grey), width and height, the
+/// scale (negative: little-endian), then the rows from the bottom up.
+pub fn decode_pfm(bytes: &[u8]) -> Result<Image, String> {
+    let mut pos = 0;
+    let mut token = || -> Result<&str, String> {
+        while pos < bytes.len() && bytes[pos].is_ascii_whitespace() {
+            pos += 1;
+        }
+        let start = pos;
+        while pos < bytes.len() && !bytes[pos].is_ascii_whitespace() {
+            pos += 1;
+        }
+        std::str::from_utf8(&bytes[start..pos])
+            .ok()
+            .filter(|t| !t.is_empty())
+            .ok_or_else(|| "not a PFM file (truncated header)".to_string())
+    };
+    let channels = match token()? {
+        "PF" => 3,
+        "Pf" => 1,
+        _ => return Err("not a PFM file (it must start with PF or Pf)".into()),
+    };
+    let mut dim = |what: &str| -> Result<usize, String> {
+        token()?
+            .parse::<usize>()
+            .ok()
+            .filter(|&v| v > 0)
+            .ok_or_else(|| format!("bad PFM header: invalid {what}"))
+    };
+    let (width, height) = (dim("width")?, dim("height")?);
+    let scale: f32 = token()?
+        .parse()
+        .ok()
+        .filter(|s: &f32| s.is_finite() && *s != 0.0)
+        .ok_or("bad PFM header: invalid scale")?;
+    // Exactly one whitespace byte separates the header from the data.
+    let data = &bytes[(pos + 1).min(bytes.len())..];
+    let count = width
+        .checked_mul(height)
+        .and_then(|n| n.checked_mul(channels))
+        .ok_or("bad PFM header: image too large")?;
+    if data.len() < 4 * count {
+        return Err(format!(
+            "truncated PFM data: {width}x{height}x{channels} floats need {} bytes, found {}",
+            4 * count,
+            data.len()
+        ));
+    }
+    let value = |i: usize| {
+        let b: [u8; 4] = data[4 * i..4 * i + 4].try_into().expect("4 bytes");
+        if scale < 0.0 {
+            f32::from_le_bytes(b)
+        } else {
+            f32::from_be_bytes(b)
+        }
+    };
+    let mut pixels = vec![[0f32; 3]; width * height];
+    for row in 0..height {
+        // Stored row `row` is image row height − 1 − row (bottom up).
+        let y = height - 1 - row;
+        for x in 0..width {
+            let i = (row * width + x) * channels;
+            pixels[y * width + x] = if channels == 3 {
+                [value(i), value(i + 1), value(i + 2)]
+            } else {
+                [value(i); 3]
+            };
+        }
+    }
+    Ok(Image {
+        width,
+        height,
+        pixels,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::film::{Film, OutputOptions, write};
+    use crate::spectrum::Rgb;
+
+    #[test]
+    fn what_the_film_writes_reads_back_bit_for_bit() {
+        let mut film = Film::new(3, 2);
+        for (i, (x, y)) in [(0, 0), (1, 0), (2, 0), (0, 1), (1, 1), (2, 1)]
+            .into_iter()
+            .enumerate()
+        {
+            film.add_sample(x, y, Rgb::new(i as f32 * 0.7, 1e-3 / (i + 1) as f32, 42.5));
+        }
+        let dir = std::env::temp_dir().join(format!("illum-read-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        for ext in ["exr", "pfm"] {
+            let path = dir.join(format!("t.{ext}"));
+            write(&film, &path, &OutputOptions::default()).unwrap();
+            let img = read_image(&path).unwrap();
+            assert_eq!((img.width, img.height), (3, 2), "{ext}");
+            for y in 0..2 {
+                for x in 0..3 {
+                    let p = film.pixel(x, y);
+                    assert_eq!(img.pixels[(y * 3 + x) as usize], [p.r, p.g, p.b], "{ext}");
+                }
+            }
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+        let err = read_image(Path::new("no/such.exr")).unwrap_err();
+        assert!(err.contains("no/such.exr"), "{err}");
+        let err = decode_image(b"PF\n2 2\n-1.0\n", Path::new("x.pfm")).unwrap_err();
+        assert!(err.contains("truncated"), "{err}");
+        assert!(decode_image(b"", Path::new("x.jpg")).unwrap_err().contains("extension"));
+    }
+}
