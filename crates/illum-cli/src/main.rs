@@ -1,11 +1,13 @@
 //! `illum`: render scenes, benchmark the ray tracing kernel.
 //!
-//! Exit codes: 0 success, 2 bad input (scene, mesh, arguments, output path),
-//! 1 internal failure.
+//! Exit codes: 0 success, 2 bad input (scene, mesh, arguments, output path,
+//! unreadable images), 1 internal failure or, for `compare-images --tol`, a
+//! difference above the tolerance.
 
 mod args;
 mod bench;
 mod brdf;
+mod compare_images;
 mod plot;
 mod radiometry;
 mod render;
@@ -22,7 +24,8 @@ use clap::{Parser, Subcommand};
     long_about = "illum renders scenes with the illumination models of computer graphics \
                   (Lambert, Phong, Blinn-Phong, Cook-Torrance, mirrors; point and ambient \
                   light with shadows; RGB or spectral), plots and measures the models, \
-                  computes radiometry, and benchmarks its ray tracing kernel.\n\n\
+                  computes radiometry, compares images with a reference renderer's, and \
+                  benchmarks its ray tracing kernel.\n\n\
                   Run `illum render` to render the built-in default scene to illum.png."
 )]
 struct Cli {
@@ -42,6 +45,9 @@ enum Command {
     /// Lighting models: evaluate f_r, measure the albedo, plot lobes.
     #[command(subcommand)]
     Brdf(brdf::Command),
+    /// Compare an image with a reference (EXR or PFM): per-channel means,
+    /// relative mean difference, RMSE.
+    CompareImages(compare_images::Args),
 }
 
 /// An error caused by the user's input: printed as is, exit code 2.
@@ -62,6 +68,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Bench(cmd) => bench::run(cmd),
         Command::Radiometry(args) => radiometry::run(args),
         Command::Brdf(cmd) => brdf::run(cmd),
+        Command::CompareImages(args) => compare_images::run(args),
     }
 }
 

@@ -69,7 +69,8 @@ fn render_without_a_scene_writes_the_default_scene_to_illum_png() {
 fn every_scene_in_scenes_renders_without_non_finite_pixels() {
     let dir = workdir("scenes");
     let mut count = 0;
-    for entry in std::fs::read_dir(scenes_dir()).unwrap() {
+    let folders = [scenes_dir(), scenes_dir().join("validation")];
+    for entry in folders.iter().flat_map(|f| std::fs::read_dir(f).unwrap()) {
         let path = entry.unwrap().path();
         if path.extension().is_none_or(|e| e != "toml") {
             continue;
@@ -478,4 +479,211 @@ fn brdf_albedo_of_lambert_is_its_reflectance_and_plot_writes_svg() {
         4,
         "two materials × two incidence angles"
     );
+}
+
+/// Writes an RGB portable float map (rows given from the top, stored bottom
+/// up), little- or big-endian.
+fn write_pfm(path: &Path, w: usize, h: usize, px: &[[f32; 3]], little_endian: bool) {
+    assert_eq!(px.len(), w * h);
+    let scale = if little_endian { "-1.0" } else { "1.0" };
+    let mut b = format!("PF\n{w} {h}\n{scale}\n").into_bytes();
+    for row in px.chunks_exact(w).rev() {
+        for v in row.iter().flatten() {
+            b.extend(if little_endian {
+                v.to_le_bytes()
+            } else {
+                v.to_be_bytes()
+            });
+        }
+    }
+    std::fs::write(path, b).unwrap();
+}
+
+/// The number after `"key": ` in the object of `channel` in compare-images' JSON.
+fn json_channel(json: &str, channel: &str, key: &str) -> f64 {
+    let obj = &json[json.find(&format!("\"{channel}\": {{")).expect(channel)..];
+    let obj = &obj[..obj.find('}').unwrap()];
+    let start = obj.find(&format!("\"{key}\": ")).expect(key) + key.len() + 4;
+    let num = obj[start..].split([',', '}']).next().unwrap().trim();
+    num.parse().unwrap_or_else(|_| panic!("{key}: {num}"))
+}
+
+fn assert_close(got: f64, want: f64, what: &str) {
+    assert!(
+        (got - want).abs() <= 1e-6 * want.abs().max(1.0),
+        "{what}: {got}, expected {want}"
+    );
+}
+
+/// B: every pixel (0.5, 1, 2). A: the top row the same, the bottom row
+/// (0.7, 1, 1). So per channel over the 8 pixels: R means 0.6 and 0.5, rel
+/// +0.2, RMSE √(0.2²/2), and z = √7 (differences 0 and 0.2, four each);
+/// G equal; B means 1.5 and 2, rel −0.25, RMSE √(1/2), z = −√7.
+fn known_pair(dir: &Path) {
+    let b = [[0.5, 1.0, 2.0]; 8];
+    let mut a = b;
+    for p in &mut a[4..] {
+        *p = [0.7, 1.0, 1.0];
+    }
+    write_pfm(&dir.join("a.pfm"), 4, 2, &a, true);
+    write_pfm(&dir.join("b.pfm"), 4, 2, &b, true);
+}
+
+#[test]
+fn compare_images_reports_the_statistics_known_by_construction() {
+    let dir = workdir("compare-known");
+    known_pair(&dir);
+    let o = illum(&["compare-images", "a.pfm", "b.pfm", "--json"], &dir);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let j = stdout(&o);
+    let s7 = 7f64.sqrt();
+    for (ch, mean_a, mean_b, rel, rmse, z) in [
+        ("R", 0.6, 0.5, 0.2, 0.02f64.sqrt(), s7),
+        ("G", 1.0, 1.0, 0.0, 0.0, 0.0),
+        ("B", 1.5, 2.0, -0.25, 0.5f64.sqrt(), -s7),
+    ] {
+        assert_close(json_channel(&j, ch, "mean_a"), mean_a, "mean_a");
+        assert_close(json_channel(&j, ch, "mean_b"), mean_b, "mean_b");
+        assert_close(json_channel(&j, ch, "rel_mean_diff"), rel, "rel_mean_diff");
+        assert_close(json_channel(&j, ch, "rmse"), rmse, "rmse");
+        assert_close(json_channel(&j, ch, "rel_rmse"), rmse / mean_b, "rel_rmse");
+        assert_close(json_channel(&j, ch, "z"), z, "z");
+    }
+    // Over all 24 values: four squared differences of 0.04 (R), four of 1 (B).
+    assert!(
+        j.contains("\"width\": 4,") && j.contains("\"pixels_used\": 8,"),
+        "{j}"
+    );
+
+    let o = illum(&["compare-images", "a.pfm", "b.pfm"], &dir);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    for want in [
+        "size: 4x2",
+        "+20.000%",
+        "-25.000%",
+        "0.141421",
+        "0.707107",
+        "+2.65",
+        "-2.65",
+    ] {
+        assert!(text.contains(want), "{want} missing from\n{text}");
+    }
+    let rmse_all = ((4.0 * 0.04 + 4.0 * 1.0) / 24.0f64).sqrt();
+    assert!(
+        text.contains(&format!("(all channels {rmse_all:.6})")),
+        "{text}"
+    );
+
+    // --tol: |−0.25| passes 0.3 and fails 0.2 with exit code 1, naming B.
+    let o = illum(&["compare-images", "a.pfm", "b.pfm", "--tol", "0.3"], &dir);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = illum(&["compare-images", "a.pfm", "b.pfm", "--tol", "0.2"], &dir);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("of B is 0.25"), "{}", stderr(&o));
+}
+
+#[test]
+fn compare_images_reads_exr_and_pfm_and_both_pfm_byte_orders_alike() {
+    let dir = workdir("compare-formats");
+    // One render written twice: the EXR (top-down) and the PFM (bottom-up)
+    // must read as the same image.
+    for out in ["r.exr", "r.pfm"] {
+        let o = illum(&["render", "--res", "24x16", "--spp", "2", "-o", out], &dir);
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    let o = illum(&["compare-images", "r.exr", "r.pfm", "--json"], &dir);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let j = stdout(&o);
+    let v = pfm_values(&dir.join("r.pfm"));
+    for (c, ch) in ["R", "G", "B"].into_iter().enumerate() {
+        let mean = v.iter().skip(c).step_by(3).map(|&x| x as f64).sum::<f64>() / (24.0 * 16.0);
+        assert!(mean > 0.0);
+        assert_close(json_channel(&j, ch, "mean_a"), mean, "EXR mean");
+        assert_close(json_channel(&j, ch, "mean_b"), mean, "PFM mean");
+        assert_eq!(json_channel(&j, ch, "rmse"), 0.0, "{j}");
+        assert_eq!(json_channel(&j, ch, "rel_mean_diff"), 0.0, "{j}");
+    }
+    // The same image upside down differs: the readers keep the row order.
+    // (The PFM's stored rows, bottom up, written as if they were top down.)
+    let flipped: Vec<[f32; 3]> = v.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect();
+    write_pfm(&dir.join("flipped.pfm"), 24, 16, &flipped, true);
+    let o = illum(&["compare-images", "r.exr", "flipped.pfm", "--json"], &dir);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(json_channel(&stdout(&o), "R", "rmse") > 0.0);
+
+    // Big-endian and grey (Pf) maps of the same values.
+    let px: Vec<[f32; 3]> = (0..6).map(|i| [i as f32 * 0.5; 3]).collect();
+    write_pfm(&dir.join("le.pfm"), 3, 2, &px, true);
+    write_pfm(&dir.join("be.pfm"), 3, 2, &px, false);
+    let mut grey = b"Pf\n3 2\n-1\n".to_vec();
+    for row in px.chunks_exact(3).rev() {
+        for p in row {
+            grey.extend(p[0].to_le_bytes());
+        }
+    }
+    std::fs::write(dir.join("grey.pfm"), grey).unwrap();
+    for other in ["be.pfm", "grey.pfm"] {
+        let o = illum(&["compare-images", other, "le.pfm", "--json"], &dir);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let j = stdout(&o);
+        // Mean of 0, 0.5, …, 2.5 = 1.25.
+        assert_close(json_channel(&j, "G", "mean_a"), 1.25, other);
+        assert_eq!(json_channel(&j, "G", "rmse"), 0.0, "{other}: {j}");
+    }
+}
+
+#[test]
+fn compare_images_rejects_missing_mismatched_and_unknown_images_with_2() {
+    let dir = workdir("compare-bad");
+    known_pair(&dir);
+    write_pfm(&dir.join("tall.pfm"), 2, 4, &[[1.0; 3]; 8], true);
+    std::fs::write(dir.join("short.pfm"), b"PF\n4 2\n-1\n\0\0\0\0").unwrap();
+    std::fs::write(dir.join("x.png"), b"").unwrap();
+    for (args, msg) in [
+        (
+            &["compare-images", "a.pfm", "nowhere.exr"][..],
+            "nowhere.exr",
+        ),
+        (&["compare-images", "a.pfm", "tall.pfm"], "4x2"),
+        (&["compare-images", "a.pfm", "short.pfm"], "truncated"),
+        (&["compare-images", "x.png", "a.pfm"], "x.png"),
+        (
+            &["compare-images", "a.pfm", "b.pfm", "--tol", "-1"],
+            "--tol",
+        ),
+        (&["compare-images", "a.pfm"], "<B>"),
+    ] {
+        let o = illum(args, &dir);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(msg), "{args:?}: {}", stderr(&o));
+    }
+    let o = illum(&["compare-images", "a.pfm", "tall.pfm"], &dir);
+    assert!(stderr(&o).contains("2x4"), "{}", stderr(&o));
+}
+
+#[test]
+fn compare_images_diff_is_black_where_equal_red_where_brighter_blue_where_darker() {
+    let dir = workdir("compare-diff");
+    let b = [[1.0f32; 3]; 4];
+    let mut a = b;
+    a[1] = [1.2; 3]; // 20 % brighter: beyond the default range of 10 %
+    a[2] = [0.95; 3]; // 5 % darker
+    write_pfm(&dir.join("a.pfm"), 2, 2, &a, true);
+    write_pfm(&dir.join("b.pfm"), 2, 2, &b, true);
+    let o = illum(
+        &["compare-images", "a.pfm", "b.pfm", "--diff", "d.png"],
+        &dir,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = image::open(dir.join("d.png")).unwrap().to_rgb8();
+    assert_eq!(img.dimensions(), (2, 2));
+    assert_eq!(img.get_pixel(0, 0).0, [0, 0, 0]);
+    assert_eq!(img.get_pixel(1, 0).0, [255, 0, 0]);
+    let darker = img.get_pixel(0, 1).0;
+    assert!(
+        darker[0] == 0 && darker[1] == 0 && darker[2] > 0 && darker[2] < 255,
+        "{darker:?}"
+    );
+    assert_eq!(img.get_pixel(1, 1).0, [0, 0, 0]);
 }
