@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""Writes vase.obj: a vase of revolution (after the vases of Cook and Torrance
-1981) with smooth vertex normals, standing on y = 0, height 1, max radius ~0.38.
+"""Writes a vase of revolution (after the vases of Cook and Torrance 1981)
+with smooth vertex normals, standing on y = 0, height 1.
 
-Usage: gen_vase.py [OUT.obj]   (default: vase.obj next to this script)
+Usage: gen_vase.py [--profile vase|bottle|bowl] [OUT.obj]
+(default: the vase profile, max radius ~0.38, to vase.obj next to this script;
+other profiles default to vase-PROFILE.obj)
 """
 import math
 import os
@@ -12,17 +14,40 @@ SEGMENTS = 64   # around the axis
 STEPS = 48      # along the profile
 
 
-def profile(s):
-    """Radius r(y) at height y = s in [0, 1]: foot, belly, neck, lip."""
-    y = s
+def vase(y):
+    """Radius r(y) at height y in [0, 1]: foot, belly, neck, lip."""
     r = 0.16 + 0.22 * math.sin(math.pi * min(1.0, y / 0.8)) ** 1.5
     r -= 0.09 * math.exp(-((y - 0.82) / 0.07) ** 2)   # neck
     r += 0.05 * math.exp(-((y - 0.98) / 0.03) ** 2)   # lip
     return max(r, 0.05)
 
 
+def bottle(y):
+    """A round body below a long narrow neck with a flared lip."""
+    body = 0.30 * math.sqrt(max(0.0, 1.0 - ((y - 0.3) / 0.32) ** 2)) if y < 0.62 else 0.0
+    neck = 0.06 + 0.04 * math.exp(-((y - 1.0) / 0.04) ** 2)
+    return max(body, neck, 0.12 if y < 0.02 else 0.0)
+
+
+def bowl(y):
+    """A wide low bowl on a short foot."""
+    if y < 0.08:
+        return 0.18
+    t = (y - 0.08) / 0.92
+    return 0.18 + 0.30 * math.sin(0.5 * math.pi * t) ** 0.7 + 0.03 * math.exp(-((y - 1.0) / 0.03) ** 2)
+
+
+PROFILES = {"vase": vase, "bottle": bottle, "bowl": bowl}
+
+
 def main():
-    out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "vase.obj")
+    args = sys.argv[1:]
+    name = "vase"
+    if args[:1] == ["--profile"]:
+        name, args = args[1], args[2:]
+    profile = PROFILES[name]
+    default = "vase.obj" if name == "vase" else "vase-%s.obj" % name
+    out = args[0] if args else os.path.join(os.path.dirname(os.path.abspath(__file__)), default)
     pts = [(profile(i / STEPS), i / STEPS) for i in range(STEPS + 1)]
     # Profile normals from finite differences (outward in r, against dr/dy).
     nrm = []
@@ -32,6 +57,8 @@ def main():
         l = math.hypot(dr, dy)
         nrm.append((dy / l, -dr / l))
     lines = ["# vase of revolution, gen_vase.py: %d segments x %d steps" % (SEGMENTS, STEPS)]
+    if name != "vase":
+        lines[0] += ", profile %s" % name
     for (r, y) in pts:
         for j in range(SEGMENTS):
             p = 2 * math.pi * j / SEGMENTS

@@ -165,6 +165,10 @@ mod tests {
         assert!(err.contains("no/such.exr"), "{err}");
         let err = decode_image(b"PF\n2 2\n-1.0\n", Path::new("x.pfm")).unwrap_err();
         assert!(err.contains("truncated"), "{err}");
-        assert!(decode_image(b"", Path::new("x.jpg")).unwrap_err().contains("extension"));
+        assert!(
+            decode_image(b"", Path::new("x.jpg"))
+                .unwrap_err()
+                .contains("extension")
+        );
     }
 }
