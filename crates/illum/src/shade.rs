@@ -11,7 +11,7 @@
 
 use glam::Vec3;
 
-use crate::brdf::Brdf;
+use crate::brdf::{Brdf, Model};
 use crate::geometry::{Frame, Ray, offset_ray_origin};
 use crate::light::{AmbientLight, EnvironmentLight, Light, Reached, Source};
 use crate::sampling::PixelSampler;
@@ -84,14 +84,15 @@ pub fn local_illumination(
     sampler: &mut PixelSampler,
     rays: &mut RayCount,
 ) -> Spectrum {
-    let (ng, ns) = if it.ng.dot(wo) < 0.0 {
-        (-it.ng, -it.ns)
-    } else {
-        (it.ng, it.ns)
-    };
-    let model = &shading.materials[it.material as usize].model;
-    let frame = Frame::from_normal(ns);
-    let wo_local = frame.to_local(wo);
+    let surface = Surface::new(shading, it, wo);
+    let Surface {
+        ng,
+        ns,
+        frame,
+        wo_local,
+        model,
+        ..
+    } = surface;
     let n = scene.settings.light_samples;
     let mis = scene.settings.mis && !model.is_delta();
     let mut l = shading.ambient.reflected(model.ambient_reflectance());
@@ -127,39 +128,71 @@ pub fn local_illumination(
         }
     }
     if mis && any_area {
-        l += brdf_sampled_emission(scene, shading, it, ng, &frame, wo_local, sampler, rays);
+        l += brdf_sampled_emission(scene, shading, &surface, sampler, rays);
     }
     l
+}
+
+/// A shaded point as the local model sees it.
+#[derive(Clone, Copy)]
+pub struct Surface<'a> {
+    pub it: &'a Interaction,
+    /// The geometric and shading normals, both turned towards the viewer:
+    /// surfaces are two-sided.
+    pub ng: Vec3,
+    pub ns: Vec3,
+    /// The shading frame (z = ns) and wo in it.
+    pub frame: Frame,
+    pub wo_local: Vec3,
+    pub model: &'a Model,
+}
+
+impl<'a> Surface<'a> {
+    pub fn new(shading: &Shading<'a>, it: &'a Interaction, wo: Vec3) -> Self {
+        let (ng, ns) = if it.ng.dot(wo) < 0.0 {
+            (-it.ng, -it.ns)
+        } else {
+            (it.ng, it.ns)
+        };
+        let frame = Frame::from_normal(ns);
+        Self {
+            it,
+            ng,
+            ns,
+            frame,
+            wo_local: frame.to_local(wo),
+            model: &shading.materials[it.material as usize].model,
+        }
+    }
+
+    /// A ray leaving the surface on the viewer's side in direction `wi`.
+    pub fn spawn(&self, wi: Vec3) -> Ray {
+        Ray::new(offset_ray_origin(self.it.p, self.it.p_error, self.ng), wi)
+    }
 }
 
 /// The BRDF-sampling half of the MIS estimate: n directions drawn from f_r,
 /// each ray followed to the emitter it reaches (area lights from their front
 /// side), weighted by the power heuristic against the light's own sampling.
-#[allow(clippy::too_many_arguments)]
 fn brdf_sampled_emission(
     scene: &Scene,
     shading: &Shading,
-    it: &Interaction,
-    ng: Vec3,
-    frame: &Frame,
-    wo_local: Vec3,
+    surface: &Surface,
     sampler: &mut PixelSampler,
     rays: &mut RayCount,
 ) -> Spectrum {
-    let model = &shading.materials[it.material as usize].model;
     let n = scene.settings.light_samples;
-    let o = offset_ray_origin(it.p, it.p_error, ng);
     let mut l = Spectrum::BLACK;
     for u in sampler.stratified_2d(n) {
-        let Some(s) = model.sample(wo_local, u) else {
+        let Some(s) = surface.model.sample(surface.wo_local, u) else {
             continue;
         };
-        let wi = frame.to_world(s.wi);
-        if wi.dot(ng) <= 0.0 || s.f.is_black() {
+        let wi = surface.frame.to_world(s.wi);
+        if wi.dot(surface.ng) <= 0.0 || s.f.is_black() {
             continue;
         }
         rays.0 += 1;
-        let (light, le, reached) = match scene.intersect(&Ray::new(o, wi), f32::INFINITY) {
+        let (light, le, reached) = match scene.intersect(&surface.spawn(wi), f32::INFINITY) {
             Some(hit) => {
                 let Some(light) = scene.emitters[hit.object as usize] else {
                     continue;
@@ -179,7 +212,7 @@ fn brdf_sampled_emission(
                 None => continue,
             },
         };
-        let pdf_light = shading.lights[light as usize].pdf_li(it.p, wi, reached);
+        let pdf_light = shading.lights[light as usize].pdf_li(surface.it.p, wi, reached);
         let w = power_heuristic(s.pdf, pdf_light);
         l += s.f * le * (s.wi.z * w / (s.pdf * n as f32));
     }

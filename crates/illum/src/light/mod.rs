@@ -1,8 +1,10 @@
 //! Light sources, one file per kind.
 //!
-//! A light hands the local model the irradiance E it delivers at normal
-//! incidence from direction `wi` (point light: E = I / d²); the shading code
-//! applies the cosine factor and the visibility V. The ambient term is not a
+//! A delta light (point, directional, spot) hands the local model the
+//! irradiance E it delivers at normal incidence from direction `wi` (point
+//! light: E = I / d²); a light with extent (area, environment) the radiance L
+//! along a sampled `wi` with that direction's density per unit solid angle.
+//! The shading code applies the cosine factor and the visibility V. The ambient term is not a
 //! light that can be sampled or shadowed: it enters the local model as
 //! r_a · I_a ([`AmbientLight`]).
 

@@ -11,10 +11,10 @@
 //!              [+ F(θ) L(x_mirror → x) for a mirror]
 
 use crate::brdf::Brdf;
-use crate::geometry::{Frame, Ray, offset_ray_origin};
+use crate::geometry::Ray;
 use crate::sampling::PixelSampler;
 use crate::scene::Scene;
-use crate::shade::{RayCount, Shading, environment, local_illumination};
+use crate::shade::{RayCount, Shading, Surface, environment, local_illumination};
 use crate::spectrum::Spectrum;
 
 /// The radiance arriving along the camera ray, −d.
@@ -46,21 +46,16 @@ pub fn radiance(
         if !material.model.is_delta() || segment == scene.settings.max_depth {
             break;
         }
-        let (ng, ns) = if it.ng.dot(wo) < 0.0 {
-            (-it.ng, -it.ns)
-        } else {
-            (it.ng, it.ns)
-        };
-        let frame = Frame::from_normal(ns);
-        let Some(s) = material.model.sample(frame.to_local(wo), sampler.next_2d()) else {
+        let surface = Surface::new(shading, &it, wo);
+        let Some(s) = material.model.sample(surface.wo_local, sampler.next_2d()) else {
             break;
         };
-        let wi = frame.to_world(s.wi);
-        if wi.dot(ng) <= 0.0 {
+        let wi = surface.frame.to_world(s.wi);
+        if wi.dot(surface.ng) <= 0.0 {
             break;
         }
         weight *= s.f * (s.wi.z / s.pdf);
-        ray = Ray::new(offset_ray_origin(it.p, it.p_error, ng), wi);
+        ray = surface.spawn(wi);
     }
     l
 }
