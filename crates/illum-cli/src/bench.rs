@@ -201,6 +201,7 @@ fn uv_sphere(ntris: u32) -> Mesh {
         positions,
         normals: None,
         indices,
+        polygons: None,
     }
 }
 

@@ -26,6 +26,17 @@ pub struct Shading<'a> {
     pub materials: &'a [Material],
     pub lights: &'a [Source],
     pub ambient: &'a AmbientLight,
+    pub occlusion: Occlusion,
+}
+
+/// How the visibility term V is found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Occlusion {
+    /// By shadow rays through the scene's BVH (and BRDF samples traced for MIS).
+    Traced,
+    /// Not at all: V = 1 (the rasterizer without shadow maps; lights are
+    /// then sampled only, without MIS).
+    Ignored,
 }
 
 impl<'a> Shading<'a> {
@@ -35,6 +46,7 @@ impl<'a> Shading<'a> {
             materials: &scene.materials,
             lights: &scene.lights,
             ambient: &scene.ambient,
+            occlusion: Occlusion::Traced,
         }
     }
 }
@@ -94,7 +106,8 @@ pub fn local_illumination(
         ..
     } = surface;
     let n = scene.settings.light_samples;
-    let mis = scene.settings.mis && !model.is_delta();
+    let traced = shading.occlusion == Occlusion::Traced;
+    let mis = traced && scene.settings.mis && !model.is_delta();
     let mut l = shading.ambient.reflected(model.ambient_reflectance());
     let mut any_area = false;
     for light in shading.lights {
@@ -122,7 +135,7 @@ pub fn local_illumination(
             } else {
                 1.0
             };
-            if visible(scene, it, ng, ls.wi, ls.distance, rays) {
+            if !traced || visible(scene, it, ng, ls.wi, ls.distance, rays) {
                 l += f * ls.value * (cos * w / (ls.pdf * count as f32));
             }
         }

@@ -10,6 +10,11 @@ pub struct Mesh {
     pub positions: Vec<Vec3>,
     pub normals: Option<Vec<Vec3>>,
     pub indices: Vec<[u32; 3]>,
+    /// For each triangle, the polygon of the source it was cut from (a quad
+    /// is two triangles of one polygon, an OBJ face of n vertices n − 2);
+    /// `None`: each triangle is its own polygon. Flat shading gives a
+    /// polygon one colour.
+    pub polygons: Option<Vec<u32>>,
 }
 
 impl Mesh {
@@ -70,8 +75,32 @@ impl Mesh {
     }
 
     /// Appends another mesh. Normals are kept only if both meshes have them.
+    /// The polygon of each triangle (`polygons`, or each triangle its own).
+    pub fn polygon_ids(&self) -> Vec<u32> {
+        match &self.polygons {
+            Some(p) => p.clone(),
+            None => (0..self.indices.len() as u32).collect(),
+        }
+    }
+
+    /// The number of polygons.
+    pub fn polygon_count(&self) -> usize {
+        match &self.polygons {
+            Some(p) => p.iter().max().map_or(0, |&m| m as usize + 1),
+            None => self.indices.len(),
+        }
+    }
+
     pub fn append(&mut self, other: Mesh) {
         let base = self.positions.len() as u32;
+        self.polygons = if self.polygons.is_none() && other.polygons.is_none() {
+            None
+        } else {
+            let first = self.polygon_count() as u32;
+            let mut ids = self.polygon_ids();
+            ids.extend(other.polygon_ids().into_iter().map(|i| i + first));
+            Some(ids)
+        };
         self.normals = if self.positions.is_empty() {
             other.normals
         } else {
@@ -95,6 +124,7 @@ impl Mesh {
             positions: vec![c, c + u, c + u + v, c + v],
             normals: None,
             indices: vec![[0, 1, 2], [0, 2, 3]],
+            polygons: Some(vec![0, 0]),
         }
     }
 

@@ -73,6 +73,14 @@ impl Camera {
         Self::new(self.eye, self.look_at, self.up, self.fov_deg, width, height)
     }
 
+    /// The camera's frame: right R, up U and forward F (unit, orthogonal;
+    /// R = F × up), and tan(fov/2). A point p is at film position
+    /// x = W/2 · (1 + ((p − eye)·R) / ((p − eye)·F · tan(fov/2) · W/H)),
+    /// y = H/2 · (1 − ((p − eye)·U) / ((p − eye)·F · tan(fov/2))).
+    pub fn frame(&self) -> (Vec3, Vec3, Vec3, f32) {
+        (self.right, self.up_ortho, self.forward, self.tan_half)
+    }
+
     /// The primary ray through film point `film` (pixels).
     #[inline]
     pub fn ray(&self, film: Vec2) -> Ray {

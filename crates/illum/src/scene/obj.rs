@@ -1,5 +1,6 @@
-//! Wavefront OBJ meshes (through `tobj`): polygons are triangulated, and
-//! vertex normals kept where every vertex has one.
+//! Wavefront OBJ meshes (through `tobj`): polygons are fan-triangulated
+//! (each triangle remembers its polygon), and vertex normals kept where
+//! every vertex has one.
 
 use std::io::BufRead;
 use std::path::Path;
@@ -11,7 +12,7 @@ use crate::geometry::Mesh;
 fn options() -> tobj::LoadOptions {
     tobj::LoadOptions {
         single_index: true,
-        triangulate: true,
+        triangulate: false,
         ignore_points: true,
         ignore_lines: true,
     }
@@ -48,11 +49,24 @@ fn read(reader: &mut impl BufRead) -> Result<Mesh, String> {
                 .collect()
         });
         let count = positions.len() as u32;
-        let indices: Vec<[u32; 3]> = m
-            .indices
-            .chunks_exact(3)
-            .map(|t| [t[0], t[1], t[2]])
-            .collect();
+        // Polygons fan-triangulated from their first vertex, each keeping
+        // its number for flat shading.
+        let arities: Vec<u32> = if m.face_arities.is_empty() {
+            vec![3; m.indices.len() / 3]
+        } else {
+            m.face_arities.clone()
+        };
+        let mut indices: Vec<[u32; 3]> = Vec::with_capacity(m.indices.len() / 3);
+        let mut polygons = Vec::with_capacity(indices.capacity());
+        let mut start = 0usize;
+        for (face, &n) in arities.iter().enumerate() {
+            let v = &m.indices[start..start + n as usize];
+            for k in 1..v.len().saturating_sub(1) {
+                indices.push([v[0], v[k], v[k + 1]]);
+                polygons.push(face as u32);
+            }
+            start += n as usize;
+        }
         if let Some(bad) = indices.iter().flatten().find(|&&i| i >= count) {
             return Err(format!(
                 "vertex index {} out of range (model has {count} vertices)",
@@ -66,6 +80,7 @@ fn read(reader: &mut impl BufRead) -> Result<Mesh, String> {
             positions,
             normals,
             indices,
+            polygons: Some(polygons),
         });
     }
     if mesh.indices.is_empty() {
@@ -83,6 +98,7 @@ mod tests {
         let obj = b"v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1 4//1\n";
         let m = parse_obj(obj).unwrap();
         assert_eq!(m.triangle_count(), 2);
+        assert_eq!(m.polygons, Some(vec![0, 0]), "one polygon");
         assert_eq!(m.face_normal(0), Vec3::Z);
         assert_eq!(m.normals.as_ref().unwrap()[0], Vec3::Z);
     }
