@@ -21,6 +21,51 @@ pub enum Command {
     /// BVH build time and ray throughput (closest hit and any hit) on a
     /// triangle mesh, with the rays and checksums of the Embree peer.
     Bvh(BvhArgs),
+    /// Frame times of the rasterizer on a scene (by default the llvmpipe
+    /// peer's lit sphere), timed as the peer times them.
+    Raster(RasterArgs),
+}
+
+#[derive(clap::Args)]
+pub struct RasterArgs {
+    /// The scene (its camera, lights, materials and objects).
+    #[arg(default_value = "scenes/bench/llvmpipe-sphere.toml")]
+    scene: PathBuf,
+    /// flat, gouraud or phong.
+    #[arg(long, default_value = "phong")]
+    shading: String,
+    /// Sphere tessellation as RINGSxSEGMENTS (the peer's --rings, --segments),
+    /// e.g. 501x1000 (1,000,000 triangles) or 36x72 (5,040).
+    #[arg(long, value_name = "RxS", value_parser = parse_pair)]
+    tessellation: Option<(u32, u32)>,
+    /// Image size WIDTHxHEIGHT (default: the scene's).
+    #[arg(long, value_name = "WxH", value_parser = parse_pair)]
+    res: Option<(u32, u32)>,
+    /// Timed frames; the median is reported.
+    #[arg(long, default_value_t = 20)]
+    frames: u32,
+    /// Untimed frames first.
+    #[arg(long, default_value_t = 3)]
+    warmup: u32,
+    /// Threads (default: one per core).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Write the last frame as an 8-bit PNG of the linear values clamped to
+    /// [0, 1] (no gamma), as the peer's --out does.
+    #[arg(long, value_name = "FILE.png")]
+    out: Option<PathBuf>,
+}
+
+fn parse_pair(s: &str) -> Result<(u32, u32), String> {
+    let (a, b) = s
+        .split_once(['x', 'X'])
+        .ok_or("expected AxB, e.g. 501x1000")?;
+    let n = |v: &str| {
+        v.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("`{v}` is not a whole number"))
+    };
+    Ok((n(a)?, n(b)?))
 }
 
 #[derive(clap::Args)]
@@ -76,7 +121,88 @@ fn parse_seed(s: &str) -> Result<u64, String> {
 pub fn run(cmd: Command) -> Result<()> {
     match cmd {
         Command::Bvh(args) => bench_bvh(args),
+        Command::Raster(args) => bench_raster(args),
     }
+}
+
+fn bench_raster(args: RasterArgs) -> Result<()> {
+    use illum::raster::{RasterSettings, Rasterizer, ShadingMode};
+    let mut scene = illum::scene::load(&args.scene)?;
+    if let Some((w, h)) = args.res {
+        scene.camera = scene.camera.with_resolution(w, h)?;
+    }
+    let shading = ShadingMode::from_name(&args.shading).ok_or_else(|| {
+        BadInput(format!(
+            "--shading {}: expected one of: {}",
+            args.shading,
+            ShadingMode::NAMES.join(", ")
+        ))
+    })?;
+    let [rings, segments] = match args.tessellation {
+        Some((r, s)) if r >= 2 && s >= 3 && r <= 1 << 14 && s <= 1 << 14 => [r, s],
+        Some((r, s)) => {
+            return Err(BadInput(format!(
+                "--tessellation {r}x{s}: rings in 2..=16384, segments in 3..=16384"
+            ))
+            .into());
+        }
+        None => scene.settings.tessellation,
+    };
+    if args.frames == 0 {
+        return Err(BadInput("--frames must be at least 1".into()).into());
+    }
+    let pool = pool(args.threads.unwrap_or(0))?;
+    let settings = RasterSettings {
+        shading,
+        interpolation: scene.settings.interpolation,
+        cull_backfaces: scene.settings.cull_backfaces,
+        spp: scene.settings.spp,
+        background: scene.settings.background,
+        clamp_vertex_colours: true,
+    };
+    let r = Rasterizer::new(&scene, settings, rings, segments);
+    let (w, h) = (scene.camera.width, scene.camera.height);
+    let mut fb = vec![[0u8; 4]; (w * h) as usize];
+    // Round to nearest (v ≥ 0 after the clamp, so + 0.5 and truncation).
+    let unorm = |v: f32| (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+    let convert = |l: illum::spectrum::Rgb| [unorm(l.r), unorm(l.g), unorm(l.b), 255];
+    let mut times = Vec::new();
+    pool.install(|| {
+        for i in 0..args.warmup + args.frames {
+            let t = Instant::now();
+            r.frame(&mut fb, convert);
+            if i >= args.warmup {
+                times.push(t.elapsed().as_secs_f64() * 1e3);
+            }
+        }
+    });
+    times.sort_by(f64::total_cmp);
+    let median = times[times.len() / 2];
+    let triangles = r.mesh.triangles.len();
+    let covered = fb
+        .iter()
+        .filter(|p| p[..3] != convert(scene.settings.background)[..3])
+        .count();
+    println!("renderer: illum raster ({})", shading.name());
+    println!("threads: {}", pool.current_num_threads());
+    println!("triangles: {triangles}");
+    println!("pixels: {}", w * h);
+    println!("covered_pixels: {covered}");
+    println!(
+        "frame_ms_min: {:.3}  frame_ms_max: {:.3}",
+        times[0],
+        times[times.len() - 1]
+    );
+    println!("triangles_per_s: {:.3e}", triangles as f64 / (median / 1e3));
+    println!("frame_ms: {median:.3}");
+    if let Some(out) = &args.out {
+        let bytes: Vec<u8> = fb.iter().flat_map(|p| [p[0], p[1], p[2]]).collect();
+        image::RgbImage::from_raw(w, h, bytes)
+            .expect("size")
+            .save(out)
+            .with_context(|| format!("writing {}", out.display()))?;
+    }
+    Ok(())
 }
 
 /// xorshift64* (Vigna), the peer's generator.

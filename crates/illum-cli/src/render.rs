@@ -8,7 +8,8 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::BadInput;
 use illum::film::{self, OutputOptions};
-use illum::scene::{self, MAX_SPP, Scene};
+use illum::raster::{Interpolation, ShadingMode};
+use illum::scene::{self, MAX_SPP, RendererKind, Scene};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -33,6 +34,18 @@ pub struct Args {
     /// RGB (overrides [render] spectral).
     #[arg(long)]
     spectral: bool,
+    /// Renderer: direct (ray traced local illumination) or raster (the
+    /// software rasterizer) (overrides [render] renderer).
+    #[arg(long, value_name = "NAME")]
+    renderer: Option<String>,
+    /// The rasterizer's polygon shading: flat, gouraud or phong (overrides
+    /// [render] shading).
+    #[arg(long, value_name = "MODE")]
+    shading: Option<String>,
+    /// The rasterizer's interpolation: perspective or screen (affine)
+    /// (overrides [render] interpolation).
+    #[arg(long, value_name = "MODE")]
+    interpolation: Option<String>,
     /// Worker threads; default: one per core. The image does not depend on it.
     #[arg(long, value_name = "T")]
     threads: Option<usize>,
@@ -78,6 +91,30 @@ fn apply_overrides(scene: &mut Scene, args: &Args) -> Result<()> {
     }
     if args.spectral {
         scene.settings.spectral = true;
+    }
+    let named = |flag: &str, value: &str, names: &[&str]| {
+        BadInput(format!(
+            "--{flag} {value}: expected one of: {}",
+            names.join(", ")
+        ))
+    };
+    if let Some(r) = &args.renderer {
+        scene.settings.renderer =
+            RendererKind::from_name(r).ok_or_else(|| named("renderer", r, RendererKind::NAMES))?;
+    }
+    if let Some(s) = &args.shading {
+        scene.settings.shading =
+            ShadingMode::from_name(s).ok_or_else(|| named("shading", s, ShadingMode::NAMES))?;
+    }
+    if let Some(i) = &args.interpolation {
+        scene.settings.interpolation = Interpolation::from_name(i)
+            .ok_or_else(|| named("interpolation", i, Interpolation::NAMES))?;
+    }
+    if scene.settings.spectral && scene.settings.renderer == RendererKind::Raster {
+        return Err(BadInput(
+            "spectral rendering is not available with the raster renderer".into(),
+        )
+        .into());
     }
     Ok(())
 }
@@ -145,8 +182,12 @@ fn render(args: &Args) -> Result<()> {
         .scene
         .as_ref()
         .map_or("built-in default scene".into(), |p| p.display().to_string());
+    let speed = match scene.settings.renderer {
+        RendererKind::Raster => format!("raster, {} shading", scene.settings.shading.name()),
+        RendererKind::Direct => format!("{:.2} Mrays/s", stats.rays_per_second() / 1e6),
+    };
     let mut summary = format!(
-        "rendered {scene_name}: {w}x{h}, {} spp{}, {:.2} s, {:.2} Mrays/s -> {}",
+        "rendered {scene_name}: {w}x{h}, {} spp{}, {:.3} s, {speed} -> {}",
         scene.settings.spp,
         if scene.settings.spectral {
             ", spectral"
@@ -154,7 +195,6 @@ fn render(args: &Args) -> Result<()> {
             ""
         },
         stats.elapsed.as_secs_f64(),
-        stats.rays_per_second() / 1e6,
         out.display(),
     );
     if film.rejected > 0 {

@@ -26,6 +26,7 @@ pub mod film;
 pub mod geometry;
 pub mod light;
 pub mod radiometry;
+pub mod raster;
 pub mod render;
 pub mod sampling;
 pub mod scene;

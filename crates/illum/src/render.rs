@@ -40,6 +40,9 @@ impl RenderStats {
 /// `progress(done, total)` is called from worker threads as tiles finish,
 /// counting pixels.
 pub fn render(scene: &Scene, progress: &(dyn Fn(u64, u64) + Sync)) -> (Film, RenderStats) {
+    if scene.settings.renderer == RendererKind::Raster {
+        return crate::raster::render(scene);
+    }
     let start = Instant::now();
     let cam = &scene.camera;
     let (w, h) = (cam.width, cam.height);
@@ -87,6 +90,7 @@ fn radiance(
 ) -> crate::spectrum::Spectrum {
     match scene.settings.renderer {
         RendererKind::Direct => direct::radiance(scene, shading, ray, sampler, rays),
+        RendererKind::Raster => unreachable!("the rasterizer does not trace camera rays"),
     }
 }
 

@@ -9,11 +9,11 @@
 //! their radiance L: E_i cos θ_i becomes ∫ L cos θ_i dω, estimated by light
 //! and BRDF sampling combined ([`local_illumination`]).
 
-use glam::Vec3;
+use glam::{Vec2, Vec3};
 
 use crate::brdf::{Brdf, Model};
 use crate::geometry::{Frame, Ray, offset_ray_origin};
-use crate::light::{AmbientLight, EnvironmentLight, Light, Reached, Source};
+use crate::light::{AmbientLight, EnvironmentLight, Light, LightSample, Reached, Source};
 use crate::sampling::PixelSampler;
 use crate::scene::{Interaction, Material, Scene};
 use crate::spectrum::Spectrum;
@@ -110,33 +110,39 @@ pub fn local_illumination(
     let mis = traced && scene.settings.mis && !model.is_delta();
     let mut l = shading.ambient.reflected(model.ambient_reflectance());
     let mut any_area = false;
+    // One light sample's term f_r · value · cos θ / (pdf · count), weighted
+    // against BRDF sampling if `weighted`, if the light is visible.
+    let mut term = |ls: Option<LightSample>, count: u32, weighted: bool| -> Spectrum {
+        let Some(ls) = ls else {
+            return Spectrum::BLACK;
+        };
+        let cos = ns.dot(ls.wi);
+        if cos <= 0.0 || ng.dot(ls.wi) <= 0.0 || ls.value.is_black() {
+            return Spectrum::BLACK;
+        }
+        let wi_local = frame.to_local(ls.wi);
+        let f = model.eval(wi_local, wo_local);
+        if f.is_black() {
+            return Spectrum::BLACK;
+        }
+        let w = if weighted {
+            power_heuristic(ls.pdf, model.pdf(wo_local, wi_local))
+        } else {
+            1.0
+        };
+        if traced && !visible(scene, it, ng, ls.wi, ls.distance, rays) {
+            return Spectrum::BLACK;
+        }
+        f * ls.value * (cos * w / (ls.pdf * count as f32))
+    };
     for light in shading.lights {
-        let (count, weighted) = if light.is_delta() {
-            (1, false)
+        if light.is_delta() {
+            // One direction, no random numbers needed.
+            l += term(light.sample_li(it.p, Vec2::ZERO), 1, false);
         } else {
             any_area = true;
-            (n, mis)
-        };
-        for u in sampler.stratified_2d(count) {
-            let Some(ls) = light.sample_li(it.p, u) else {
-                continue;
-            };
-            let cos = ns.dot(ls.wi);
-            if cos <= 0.0 || ng.dot(ls.wi) <= 0.0 || ls.value.is_black() {
-                continue;
-            }
-            let wi_local = frame.to_local(ls.wi);
-            let f = model.eval(wi_local, wo_local);
-            if f.is_black() {
-                continue;
-            }
-            let w = if weighted {
-                power_heuristic(ls.pdf, model.pdf(wo_local, wi_local))
-            } else {
-                1.0
-            };
-            if !traced || visible(scene, it, ng, ls.wi, ls.distance, rays) {
-                l += f * ls.value * (cos * w / (ls.pdf * count as f32));
+            for u in sampler.stratified_2d(n) {
+                l += term(light.sample_li(it.p, u), n, mis);
             }
         }
     }

@@ -20,6 +20,7 @@ use crate::brdf::Model;
 use crate::error::{Error, Result};
 use crate::geometry::{Disk, Mesh, Ray, Sphere, gamma};
 use crate::light::{AmbientLight, AreaLight, Emitter, Source};
+use crate::raster::{Interpolation, ShadingMode};
 use crate::spectrum::Spectrum;
 use crate::trace::bvh::{Bvh, Primitive, Shape};
 
@@ -28,14 +29,17 @@ use crate::trace::bvh::{Bvh, Primitive, Shape};
 pub enum RendererKind {
     /// Local illumination with shadow rays (`trace::direct`).
     Direct,
+    /// The software rasterizer: flat, Gouraud or Phong shading (`raster`).
+    Raster,
 }
 
 impl RendererKind {
-    pub const NAMES: &[&str] = &["direct"];
+    pub const NAMES: &[&str] = &["direct", "raster"];
 
     pub fn from_name(name: &str) -> Option<Self> {
         match name {
             "direct" => Some(Self::Direct),
+            "raster" => Some(Self::Raster),
             _ => None,
         }
     }
@@ -60,6 +64,16 @@ pub struct RenderSettings {
     /// Combine light and BRDF sampling by multiple importance sampling (the
     /// power heuristic); else sample lights only.
     pub mis: bool,
+    /// The rasterizer's polygon shading.
+    pub shading: ShadingMode,
+    /// The rasterizer's attribute interpolation.
+    pub interpolation: Interpolation,
+    /// The rasterizer skips triangles facing away from the camera.
+    pub cull_backfaces: bool,
+    /// How finely the rasterizer tessellates spheres and disks: [rings, segments].
+    pub tessellation: [u32; 2],
+    /// Radiance where the rasterizer sees no surface.
+    pub background: Spectrum,
 }
 
 /// Largest accepted light samples per shaded point.
@@ -79,6 +93,11 @@ impl Default for RenderSettings {
             spectral: false,
             light_samples: 1,
             mis: true,
+            shading: ShadingMode::Phong,
+            interpolation: Interpolation::Perspective,
+            cull_backfaces: false,
+            tessellation: [48, 96],
+            background: Spectrum::BLACK,
         }
     }
 }

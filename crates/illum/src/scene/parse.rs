@@ -20,6 +20,7 @@ use crate::light::{
     AmbientLight, DirectionalLight, EnvironmentLight, EnvironmentMap, PointLight,
     Source as LightSource, SpotLight,
 };
+use crate::raster::{Interpolation, ShadingMode};
 use crate::spectrum::Spectrum;
 
 pub(super) fn parse(text: &str, file: &Path, read_file: ReadFile) -> Result<Scene> {
@@ -152,6 +153,11 @@ fn render(t: &Table) -> Result<RenderSettings> {
         "spectral",
         "light_samples",
         "mis",
+        "shading",
+        "interpolation",
+        "cull_backfaces",
+        "tessellation",
+        "background",
     ])?;
     let mut s = RenderSettings::default();
     if let Some(f) = t.get("renderer") {
@@ -174,12 +180,47 @@ fn render(t: &Table) -> Result<RenderSettings> {
     }
     if let Some(f) = t.get("spectral") {
         s.spectral = f.bool()?;
+        if s.spectral && s.renderer == RendererKind::Raster {
+            return Err(f.error("spectral rendering is not available with the raster renderer"));
+        }
     }
     if let Some(f) = t.get("light_samples") {
         s.light_samples = f.integer(1, MAX_LIGHT_SAMPLES as i64)? as u32;
     }
     if let Some(f) = t.get("mis") {
         s.mis = f.bool()?;
+    }
+    if let Some(f) = t.get("shading") {
+        let name = f.str()?;
+        s.shading = ShadingMode::from_name(name).ok_or_else(|| {
+            f.error(format!(
+                "unknown shading `{name}`; expected one of: {}",
+                ShadingMode::NAMES.join(", ")
+            ))
+        })?;
+    }
+    if let Some(f) = t.get("interpolation") {
+        let name = f.str()?;
+        s.interpolation = Interpolation::from_name(name).ok_or_else(|| {
+            f.error(format!(
+                "unknown interpolation `{name}`; expected one of: {}",
+                Interpolation::NAMES.join(", ")
+            ))
+        })?;
+    }
+    if let Some(f) = t.get("cull_backfaces") {
+        s.cull_backfaces = f.bool()?;
+    }
+    if let Some(f) = t.get("tessellation") {
+        let [rings, segments] = f.numbers::<2>()?;
+        let ok = |v: f32, lo: f32| v.fract() == 0.0 && (lo..=4096.0).contains(&v);
+        if !(ok(rings, 2.0) && ok(segments, 3.0)) {
+            return Err(f.error("[rings, segments] must be integers in 2..=4096 and 3..=4096"));
+        }
+        s.tessellation = [rings as u32, segments as u32];
+    }
+    if let Some(f) = t.get("background") {
+        s.background = f.color(None)?;
     }
     if let Some(f) = t.get("output") {
         let out = f.str()?;

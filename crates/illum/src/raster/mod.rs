@@ -1,0 +1,431 @@
+//! The software rasterizer (`renderer = "raster"`): the course's three ways
+//! of shading a polygon.
+//!
+//! - flat: the lighting model once per polygon, at its centroid with its
+//!   face normal, in world space; the polygon is filled with that colour;
+//! - Gouraud: the model at every vertex with its vertex normal; the colours
+//!   are interpolated across the triangle;
+//! - Phong: world position and normal interpolated, the normal normalized
+//!   per pixel, the model evaluated per pixel.
+//!
+//! All three use the local model of [`crate::shade`] with every lighting
+//! model and light (area lights as the same stratified points everywhere;
+//! no shadows: V = 1). The pipeline: vertices to clip space
+//! ([`setup::Projection`]), clipping at the near plane and a guard band,
+//! fixed-point screen coordinates, binning into 64-pixel tiles, then per
+//! tile (in parallel) edge functions with a top-left fill rule, a z-buffer
+//! of 1/w, perspective-correct (or, for the classic artifact, screen-linear)
+//! barycentrics per sample, and shading of what each sample sees. The
+//! image is the same for any number of threads.
+
+pub mod mesh;
+pub mod setup;
+mod tile;
+
+use std::time::Instant;
+
+use glam::{Vec2, Vec3, Vec4};
+use rayon::prelude::*;
+
+pub use mesh::{Polygon, RasterMesh, uv_sphere};
+use setup::{Projection, ScreenTriangle};
+
+use crate::film::Film;
+use crate::render::RenderStats;
+use crate::sampling::{PixelSampler, multi_jitter};
+use crate::scene::{Interaction, Scene};
+use crate::shade::{Occlusion, RayCount, Shading, local_illumination};
+use crate::spectrum::Rgb;
+
+/// How a polygon is shaded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ShadingMode {
+    Flat,
+    Gouraud,
+    Phong,
+}
+
+impl ShadingMode {
+    pub const NAMES: &[&str] = &["flat", "gouraud", "phong"];
+
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "flat" => Some(Self::Flat),
+            "gouraud" => Some(Self::Gouraud),
+            "phong" => Some(Self::Phong),
+            _ => None,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        Self::NAMES[self as usize]
+    }
+}
+
+/// How attributes are interpolated across a triangle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interpolation {
+    /// Perspective-correct: linear in world space.
+    Perspective,
+    /// Linear in screen space (affine), the classic artifact.
+    Screen,
+}
+
+impl Interpolation {
+    pub const NAMES: &[&str] = &["perspective", "screen"];
+
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "perspective" => Some(Self::Perspective),
+            "screen" => Some(Self::Screen),
+            _ => None,
+        }
+    }
+}
+
+/// What the rasterizer does besides the scene.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RasterSettings {
+    pub shading: ShadingMode,
+    pub interpolation: Interpolation,
+    /// Skip triangles facing away from the camera.
+    pub cull_backfaces: bool,
+    /// Samples per pixel (supersampling), at fixed positions in every pixel.
+    pub spp: u32,
+    /// Radiance where no surface is seen.
+    pub background: Rgb,
+    /// Clamp Gouraud's vertex colours to [0, 1] before interpolation (as an
+    /// 8-bit vertex colour would be; the llvmpipe peer's shader does it).
+    pub clamp_vertex_colours: bool,
+}
+
+/// Tile side in pixels.
+pub const TILE: u32 = 64;
+
+/// A scene prepared for drawing frames: its triangles, and per frame the
+/// buffers of each stage.
+pub struct Rasterizer<'a> {
+    scene: &'a Scene,
+    shading: Shading<'a>,
+    pub mesh: RasterMesh,
+    pub settings: RasterSettings,
+    projection: Projection,
+    /// Fixed sample positions within a pixel, in 1/256 pixel.
+    samples: Vec<(i64, i64)>,
+}
+
+/// The per-sample result of visibility: the scene triangle seen and the
+/// barycentric weights of its vertices 1 and 2.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Fragment {
+    triangle: u32,
+    b1: f32,
+    b2: f32,
+}
+
+/// Triangles set up in one chunk of the scene, sorted by tile.
+struct Bin {
+    triangles: Vec<ScreenTriangle>,
+    /// Indices into `triangles`, grouped by tile in tile order.
+    order: Vec<u32>,
+    /// For tile k, `order[start[k]..start[k + 1]]`.
+    start: Vec<u32>,
+}
+
+/// Triangles per chunk of the setup stage.
+const CHUNK: usize = 8192;
+
+impl<'a> Rasterizer<'a> {
+    /// Prepares `scene`: spheres tessellated into `rings` × `segments`.
+    pub fn new(scene: &'a Scene, settings: RasterSettings, rings: u32, segments: u32) -> Self {
+        let mesh = RasterMesh::of_scene(scene, rings, segments);
+        Self::with_mesh(scene, settings, mesh)
+    }
+
+    /// Draws `mesh` instead of the scene's objects (with its materials,
+    /// lights and camera).
+    pub fn with_mesh(scene: &'a Scene, settings: RasterSettings, mesh: RasterMesh) -> Self {
+        let spp = settings.spp.max(1);
+        let samples = (0..spp)
+            .map(|s| {
+                let p = if spp == 1 {
+                    Vec2::splat(0.5)
+                } else {
+                    multi_jitter(s, spp, 0x5EED)
+                };
+                let q = |v: f32| ((v * 256.0) as i64).clamp(0, 255);
+                (q(p.x), q(p.y))
+            })
+            .collect();
+        // The near plane: a small fraction of the scene's size.
+        let b = scene.bvh.bounds();
+        let size = if b.is_empty() {
+            1.0
+        } else {
+            b.extent().length().max(1e-6)
+        };
+        Self {
+            scene,
+            shading: Shading {
+                occlusion: Occlusion::Ignored,
+                ..Shading::of(scene)
+            },
+            mesh,
+            settings,
+            projection: Projection::new(&scene.camera, 1e-5 * size),
+            samples,
+        }
+    }
+
+    /// The lighting model at world point `p` with unit normal `n`, seen
+    /// from the eye, plus the emission of a front side.
+    fn shade(&self, p: Vec3, n: Vec3, material: u32) -> Rgb {
+        let wo = (self.scene.camera.eye - p).normalize_or_zero();
+        let it = Interaction {
+            p,
+            p_error: Vec3::ZERO,
+            ng: n,
+            ns: n,
+            material,
+            object: u32::MAX,
+            t: 0.0,
+        };
+        // The same light sample points for every shaded point: area lights
+        // act as fixed stratified point lights, without noise.
+        let mut sampler = PixelSampler::new(self.scene.settings.seed, 0, 0, 1);
+        let mut l = local_illumination(
+            self.scene,
+            &self.shading,
+            &it,
+            wo,
+            &mut sampler,
+            &mut RayCount::default(),
+        );
+        if n.dot(wo) > 0.0 {
+            l += self.shading.materials[material as usize].emission;
+        }
+        l
+    }
+
+    /// Draws one frame into `out` (row-major, `width × height`), each pixel
+    /// `convert`ed from the mean radiance of its samples.
+    pub fn frame<P: Copy + Send + Sync>(&self, out: &mut [P], convert: impl Fn(Rgb) -> P + Sync) {
+        let (w, h) = (self.projection.width, self.projection.height);
+        assert_eq!(out.len(), (w * h) as usize);
+        let mesh = &self.mesh;
+        let material = |t: u32| mesh.polygons[mesh.triangle_polygon[t as usize] as usize].material;
+        // Per-frame lighting of flat polygons or Gouraud vertices.
+        let colours: Vec<Rgb> = match self.settings.shading {
+            ShadingMode::Flat => mesh
+                .polygons
+                .par_iter()
+                .map(|p| self.shade(p.centroid, p.normal, p.material))
+                .collect(),
+            ShadingMode::Gouraud => {
+                let mut vertex_material = vec![0u32; mesh.positions.len()];
+                for (t, tri) in mesh.triangles.iter().enumerate() {
+                    for &v in tri {
+                        vertex_material[v as usize] = material(t as u32);
+                    }
+                }
+                let clamp = self.settings.clamp_vertex_colours;
+                (0..mesh.positions.len())
+                    .into_par_iter()
+                    .map(|v| {
+                        let c = self.shade(mesh.positions[v], mesh.normals[v], vertex_material[v]);
+                        if clamp {
+                            c.map(|x| x.clamp(0.0, 1.0))
+                        } else {
+                            c
+                        }
+                    })
+                    .collect()
+            }
+            ShadingMode::Phong => Vec::new(),
+        };
+        let background = convert(self.settings.background);
+        let bins = self.bin();
+        let tiles_x = w.div_ceil(TILE);
+        out.par_chunks_mut((w * TILE) as usize)
+            .enumerate()
+            .for_each(|(band, rows)| {
+                let mut raster = tile::TileRaster::new(TILE, self.samples.len());
+                for tx in 0..tiles_x {
+                    let tile_index = band as u32 * tiles_x + tx;
+                    let (x0, y0) = (tx * TILE, band as u32 * TILE);
+                    let (tw, th) = (TILE.min(w - x0), TILE.min(h - y0));
+                    let k = tile_index as usize;
+                    if bins.iter().all(|b| b.start[k] == b.start[k + 1]) {
+                        // Nothing drawn here: the background.
+                        for py in 0..th {
+                            rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize]
+                                .fill(background);
+                        }
+                        continue;
+                    }
+                    raster.clear(tw, th);
+                    for bin in &bins {
+                        for &i in &bin.order[bin.start[k] as usize..bin.start[k + 1] as usize] {
+                            raster.draw(
+                                &bin.triangles[i as usize],
+                                x0 as i64,
+                                y0 as i64,
+                                &self.samples,
+                                self.settings.interpolation,
+                            );
+                        }
+                    }
+                    let spp = self.samples.len();
+                    for py in 0..th {
+                        let row = &mut rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize];
+                        let first = py as usize * tw as usize * spp;
+                        if spp == 1 {
+                            for (px, pixel) in row.iter_mut().enumerate() {
+                                *pixel = match raster.fragment(first + px) {
+                                    None => background,
+                                    Some(f) => convert(self.colour(&f, &colours)),
+                                };
+                            }
+                            continue;
+                        }
+                        for (px, pixel) in row.iter_mut().enumerate() {
+                            let mut sum = Rgb::BLACK;
+                            for s in first + px * spp..first + (px + 1) * spp {
+                                sum += match raster.fragment(s) {
+                                    None => self.settings.background,
+                                    Some(f) => self.colour(&f, &colours),
+                                };
+                            }
+                            *pixel = convert(sum / spp as f32);
+                        }
+                    }
+                }
+            });
+    }
+
+    /// The radiance a fragment shows.
+    #[inline]
+    fn colour(&self, f: &Fragment, colours: &[Rgb]) -> Rgb {
+        let mesh = &self.mesh;
+        let [i0, i1, i2] = mesh.triangles[f.triangle as usize].map(|v| v as usize);
+        let b0 = 1.0 - f.b1 - f.b2;
+        match self.settings.shading {
+            ShadingMode::Flat => colours[mesh.triangle_polygon[f.triangle as usize] as usize],
+            ShadingMode::Gouraud => b0 * colours[i0] + f.b1 * colours[i1] + f.b2 * colours[i2],
+            ShadingMode::Phong => {
+                let p =
+                    b0 * mesh.positions[i0] + f.b1 * mesh.positions[i1] + f.b2 * mesh.positions[i2];
+                let n = (b0 * mesh.normals[i0] + f.b1 * mesh.normals[i1] + f.b2 * mesh.normals[i2])
+                    .normalize_or_zero();
+                let polygon = mesh.triangle_polygon[f.triangle as usize];
+                self.shade(p, n, mesh.polygons[polygon as usize].material)
+            }
+        }
+    }
+
+    /// Vertex transform, clipping, setup and binning, in parallel chunks of
+    /// triangles kept in draw order.
+    fn bin(&self) -> Vec<Bin> {
+        let proj = &self.projection;
+        let clip: Vec<Vec4> = self
+            .mesh
+            .positions
+            .par_iter()
+            .map(|&p| proj.clip(p))
+            .collect();
+        let (w, h) = (proj.width as i64, proj.height as i64);
+        let tiles_x = (proj.width.div_ceil(TILE)) as i64;
+        let tiles = tiles_x * proj.height.div_ceil(TILE) as i64;
+        let tile_fixed = TILE as i64 * setup::SUBPIXEL;
+        self.mesh
+            .triangles
+            .par_chunks(CHUNK)
+            .enumerate()
+            .map(|(chunk, tris)| {
+                let mut triangles = Vec::with_capacity(tris.len());
+                for (k, t) in tris.iter().enumerate() {
+                    let c = t.map(|v| clip[v as usize]);
+                    let id = (chunk * CHUNK + k) as u32;
+                    setup::setup(proj, c, id, self.settings.cull_backfaces, &mut triangles);
+                }
+                // Tiles each triangle's box touches, counted then grouped.
+                let range = |t: &ScreenTriangle| {
+                    let (x0, x1) = (
+                        *t.x.iter().min().unwrap() as i64,
+                        *t.x.iter().max().unwrap() as i64,
+                    );
+                    let (y0, y1) = (
+                        *t.y.iter().min().unwrap() as i64,
+                        *t.y.iter().max().unwrap() as i64,
+                    );
+                    let clamp_x = |v: i64| v.div_euclid(tile_fixed).clamp(0, tiles_x - 1);
+                    let clamp_y = |v: i64| v.div_euclid(tile_fixed).clamp(0, tiles / tiles_x - 1);
+                    let visible =
+                        x1 >= 0 && y1 >= 0 && x0 < w * setup::SUBPIXEL && y0 < h * setup::SUBPIXEL;
+                    visible.then(|| (clamp_x(x0), clamp_x(x1), clamp_y(y0), clamp_y(y1)))
+                };
+                let mut count = vec![0u32; tiles as usize + 1];
+                let ranges: Vec<_> = triangles.iter().map(range).collect();
+                for r in ranges.iter().flatten() {
+                    for ty in r.2..=r.3 {
+                        for tx in r.0..=r.1 {
+                            count[(ty * tiles_x + tx) as usize + 1] += 1;
+                        }
+                    }
+                }
+                for k in 1..count.len() {
+                    count[k] += count[k - 1];
+                }
+                let start = count.clone();
+                let mut order = vec![0u32; *count.last().unwrap() as usize];
+                for (i, r) in ranges.iter().enumerate() {
+                    if let Some(r) = r {
+                        for ty in r.2..=r.3 {
+                            for tx in r.0..=r.1 {
+                                let slot = &mut count[(ty * tiles_x + tx) as usize];
+                                order[*slot as usize] = i as u32;
+                                *slot += 1;
+                            }
+                        }
+                    }
+                }
+                Bin {
+                    triangles,
+                    order,
+                    start,
+                }
+            })
+            .collect()
+    }
+}
+
+/// Renders the scene with the rasterizer and its `[render]` settings.
+pub fn render(scene: &Scene) -> (Film, RenderStats) {
+    let start = Instant::now();
+    let s = &scene.settings;
+    let settings = RasterSettings {
+        shading: s.shading,
+        interpolation: s.interpolation,
+        cull_backfaces: s.cull_backfaces,
+        spp: s.spp,
+        background: s.background,
+        clamp_vertex_colours: false,
+    };
+    let r = Rasterizer::new(scene, settings, s.tessellation[0], s.tessellation[1]);
+    let (w, h) = (scene.camera.width, scene.camera.height);
+    let mut image = vec![Rgb::BLACK; (w * h) as usize];
+    r.frame(&mut image, |l| l);
+    let mut film = Film::new(w, h);
+    for (i, l) in image.iter().enumerate() {
+        film.add_sample(i as u32 % w, i as u32 / w, *l);
+    }
+    let stats = RenderStats {
+        rays: 0,
+        samples: w as u64 * h as u64 * s.spp as u64,
+        elapsed: start.elapsed(),
+    };
+    (film, stats)
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,152 @@
+//! Rasterizing the triangles of one tile: edge functions on fixed-point
+//! coordinates, the top-left fill rule, a z-buffer of 1/w per sample.
+//!
+//! With the vertices ordered so that the signed area A is positive, the
+//! edge function of edge a → b at p is E(p) = (b_x − a_x)(p_y − a_y) −
+//! (b_y − a_y)(p_x − a_x), positive inside. A sample exactly on an edge
+//! belongs to the triangle only if the edge is a top edge (horizontal,
+//! b_x > a_x) or a left edge (b_y < a_y): of two triangles sharing the
+//! edge, exactly one draws it. Barycentrics are E_i / A; perspective-correct
+//! ones weight each by its vertex's 1/w and renormalize; depth is the
+//! interpolated 1/w, the larger nearer, ties kept by the first drawn.
+
+use super::setup::{SUBPIXEL, ScreenTriangle};
+use super::{Fragment, Interpolation};
+
+pub struct TileRaster {
+    /// Samples per pixel.
+    spp: usize,
+    width: u32,
+    height: u32,
+    /// Per sample: 1/w of the nearest fragment (0: none yet).
+    depth: Vec<f32>,
+    /// Per sample: the triangle seen ([`NONE`]: none) and its b1, b2.
+    triangle: Vec<u32>,
+    weights: Vec<[f32; 2]>,
+}
+
+/// No triangle.
+pub const NONE: u32 = u32::MAX;
+
+impl TileRaster {
+    pub fn new(side: u32, spp: usize) -> Self {
+        let n = (side * side) as usize * spp;
+        Self {
+            spp,
+            width: side,
+            height: side,
+            depth: vec![0.0; n],
+            triangle: vec![NONE; n],
+            weights: vec![[0.0; 2]; n],
+        }
+    }
+
+    /// Starts a tile of `width × height` pixels.
+    pub fn clear(&mut self, width: u32, height: u32) {
+        self.width = width;
+        self.height = height;
+        let n = (width * height) as usize * self.spp;
+        self.depth[..n].fill(0.0);
+        self.triangle[..n].fill(NONE);
+    }
+
+    /// The fragment of sample `s` of the tile (samples of a pixel are
+    /// consecutive, pixels row by row), if any.
+    #[inline]
+    pub fn fragment(&self, s: usize) -> Option<Fragment> {
+        let t = self.triangle[s];
+        (t != NONE).then(|| Fragment {
+            triangle: t,
+            b1: self.weights[s][0],
+            b2: self.weights[s][1],
+        })
+    }
+
+    /// Draws triangle `t` into the tile whose top-left pixel is (x0, y0).
+    pub fn draw(
+        &mut self,
+        t: &ScreenTriangle,
+        x0: i64,
+        y0: i64,
+        samples: &[(i64, i64)],
+        interpolation: Interpolation,
+    ) {
+        let (x, y) = (t.x.map(|v| v as i64), t.y.map(|v| v as i64));
+        let area = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
+        debug_assert!(area > 0);
+        // Edge k is opposite vertex k, from vertex k+1 to k+2:
+        // E_k(p) = a_k p_x + b_k p_y + c_k, and the tie-breaking bias.
+        let edge = |k: usize| {
+            let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+            let (dx, dy) = (x[b] - x[a], y[b] - y[a]);
+            let top_left = (dy == 0 && dx > 0) || dy < 0;
+            (
+                -dy,
+                dx,
+                dy * x[a] - dx * y[a],
+                if top_left { 0 } else { -1 },
+            )
+        };
+        let e = [edge(0), edge(1), edge(2)];
+        // The pixels whose squares meet the box, within the tile.
+        let min = |v: &[i64; 3]| *v.iter().min().unwrap();
+        let max = |v: &[i64; 3]| *v.iter().max().unwrap();
+        let px0 = (min(&x).div_euclid(SUBPIXEL) - x0).max(0);
+        let px1 = (max(&x).div_euclid(SUBPIXEL) - x0).min(self.width as i64 - 1);
+        let py0 = (min(&y).div_euclid(SUBPIXEL) - y0).max(0);
+        let py1 = (max(&y).div_euclid(SUBPIXEL) - y0).min(self.height as i64 - 1);
+        if px0 > px1 || py0 > py1 {
+            return;
+        }
+        let inv_area = 1.0 / area as f32;
+        let step = e.map(|(a, ..)| a * SUBPIXEL);
+        for (s, &(ox, oy)) in samples.iter().enumerate() {
+            for py in py0..=py1 {
+                let (sx, sy) = ((x0 + px0) * SUBPIXEL + ox, (y0 + py) * SUBPIXEL + oy);
+                // Biased edge values at the row's first sample: all ≥ 0 inside.
+                let mut w = e.map(|(a, b, c, bias)| a * sx + b * sy + c + bias);
+                let mut slot = (py as usize * self.width as usize + px0 as usize) * self.spp + s;
+                for _ in px0..=px1 {
+                    if (w[0] | w[1] | w[2]) >= 0 {
+                        let unbiased = [w[0] - e[0].3, w[1] - e[1].3, w[2] - e[2].3];
+                        self.write(t, slot, unbiased, inv_area, interpolation);
+                    }
+                    for k in 0..3 {
+                        w[k] += step[k];
+                    }
+                    slot += self.spp;
+                }
+            }
+        }
+    }
+
+    /// The depth test and, if nearer, the fragment of sample `slot` with
+    /// edge values `w` (the barycentrics times the area).
+    #[inline]
+    fn write(
+        &mut self,
+        t: &ScreenTriangle,
+        slot: usize,
+        w: [i64; 3],
+        inv_area: f32,
+        interpolation: Interpolation,
+    ) {
+        let f = [0, 1, 2].map(|k| w[k] as f32 * t.inv_w[k]);
+        let sum = f[0] + f[1] + f[2];
+        let depth = sum * inv_area;
+        if depth <= self.depth[slot] {
+            return;
+        }
+        self.depth[slot] = depth;
+        let b = match interpolation {
+            Interpolation::Perspective => {
+                let inv = 1.0 / sum;
+                f.map(|v| v * inv)
+            }
+            Interpolation::Screen => w.map(|v| v as f32 * inv_area),
+        };
+        let orig = b[0] * t.weights[0] + b[1] * t.weights[1] + b[2] * t.weights[2];
+        self.triangle[slot] = t.triangle;
+        self.weights[slot] = [orig.y, orig.z];
+    }
+}
