@@ -160,7 +160,7 @@ fn bench_raster(args: RasterArgs) -> Result<()> {
         background: scene.settings.background,
         clamp_vertex_colours: true,
     };
-    let r = Rasterizer::new(&scene, settings, rings, segments);
+    let mut r = Rasterizer::new(&scene, settings, rings, segments);
     let (w, h) = (scene.camera.width, scene.camera.height);
     let mut fb = vec![[0u8; 4]; (w * h) as usize];
     // Round to nearest (v ≥ 0 after the clamp, so + 0.5 and truncation).

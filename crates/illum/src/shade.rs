@@ -97,52 +97,24 @@ pub fn local_illumination(
     rays: &mut RayCount,
 ) -> Spectrum {
     let surface = Surface::new(shading, it, wo);
-    let Surface {
-        ng,
-        ns,
-        frame,
-        wo_local,
-        model,
-        ..
-    } = surface;
+    let model = surface.model;
     let n = scene.settings.light_samples;
     let traced = shading.occlusion == Occlusion::Traced;
     let mis = traced && scene.settings.mis && !model.is_delta();
     let mut l = shading.ambient.reflected(model.ambient_reflectance());
     let mut any_area = false;
-    // One light sample's term f_r · value · cos θ / (pdf · count), weighted
-    // against BRDF sampling if `weighted`, if the light is visible.
-    let mut term = |ls: Option<LightSample>, count: u32, weighted: bool| -> Spectrum {
-        let Some(ls) = ls else {
-            return Spectrum::BLACK;
-        };
-        let cos = ns.dot(ls.wi);
-        if cos <= 0.0 || ng.dot(ls.wi) <= 0.0 || ls.value.is_black() {
-            return Spectrum::BLACK;
-        }
-        let wi_local = frame.to_local(ls.wi);
-        let f = model.eval(wi_local, wo_local);
-        if f.is_black() {
-            return Spectrum::BLACK;
-        }
-        let w = if weighted {
-            power_heuristic(ls.pdf, model.pdf(wo_local, wi_local))
-        } else {
-            1.0
-        };
-        if traced && !visible(scene, it, ng, ls.wi, ls.distance, rays) {
-            return Spectrum::BLACK;
-        }
-        f * ls.value * (cos * w / (ls.pdf * count as f32))
-    };
     for light in shading.lights {
         if light.is_delta() {
             // One direction, no random numbers needed.
-            l += term(light.sample_li(it.p, Vec2::ZERO), 1, false);
+            if let Some(ls) = light.sample_li(it.p, Vec2::ZERO) {
+                l += light_term(scene, &surface, &ls, 1, false, traced, rays);
+            }
         } else {
             any_area = true;
             for u in sampler.stratified_2d(n) {
-                l += term(light.sample_li(it.p, u), n, mis);
+                if let Some(ls) = light.sample_li(it.p, u) {
+                    l += light_term(scene, &surface, &ls, n, mis, traced, rays);
+                }
             }
         }
     }
@@ -188,6 +160,39 @@ impl<'a> Surface<'a> {
     pub fn spawn(&self, wi: Vec3) -> Ray {
         Ray::new(offset_ray_origin(self.it.p, self.it.p_error, self.ng), wi)
     }
+}
+
+/// One light sample's term f_r · value · cos θ / (pdf · count), weighted
+/// against BRDF sampling if `weighted`, if the light is visible (always, if
+/// not `traced`).
+#[inline(always)]
+fn light_term(
+    scene: &Scene,
+    surface: &Surface,
+    ls: &LightSample,
+    count: u32,
+    weighted: bool,
+    traced: bool,
+    rays: &mut RayCount,
+) -> Spectrum {
+    let cos = surface.ns.dot(ls.wi);
+    if cos <= 0.0 || surface.ng.dot(ls.wi) <= 0.0 || ls.value.is_black() {
+        return Spectrum::BLACK;
+    }
+    let wi_local = surface.frame.to_local(ls.wi);
+    let f = surface.model.eval(wi_local, surface.wo_local);
+    if f.is_black() {
+        return Spectrum::BLACK;
+    }
+    let w = if weighted {
+        power_heuristic(ls.pdf, surface.model.pdf(surface.wo_local, wi_local))
+    } else {
+        1.0
+    };
+    if traced && !visible(scene, surface.it, surface.ng, ls.wi, ls.distance, rays) {
+        return Spectrum::BLACK;
+    }
+    f * ls.value * (cos * w / (ls.pdf * count as f32))
 }
 
 /// The BRDF-sampling half of the MIS estimate: n directions drawn from f_r,

@@ -28,7 +28,7 @@ use glam::{Vec2, Vec3, Vec4};
 use rayon::prelude::*;
 
 pub use mesh::{Polygon, RasterMesh, uv_sphere};
-use setup::{Projection, ScreenTriangle};
+use setup::{Projection, ScreenTriangle, ScreenVertex};
 
 use crate::film::Film;
 use crate::render::RenderStats;
@@ -112,6 +112,13 @@ pub struct Rasterizer<'a> {
     projection: Projection,
     /// Fixed sample positions within a pixel, in 1/256 pixel.
     samples: Vec<(i64, i64)>,
+    /// The material of each vertex (for Gouraud's vertex lighting).
+    vertex_material: Vec<u32>,
+    // Buffers kept from frame to frame.
+    clip: Vec<Vec4>,
+    vertices: Vec<ScreenVertex>,
+    colours: Vec<Rgb>,
+    bins: Vec<Bin>,
 }
 
 /// The per-sample result of visibility: the scene triangle seen and the
@@ -124,8 +131,13 @@ struct Fragment {
 }
 
 /// Triangles set up in one chunk of the scene, sorted by tile.
+#[derive(Default)]
 struct Bin {
     triangles: Vec<ScreenTriangle>,
+    /// The weights of clipped triangles.
+    table: Vec<[Vec3; 3]>,
+    /// Each triangle's range of tiles (x0, x1, y0, y1), if on screen.
+    ranges: Vec<Option<[u32; 4]>>,
     /// Indices into `triangles`, grouped by tile in tile order.
     order: Vec<u32>,
     /// For tile k, `order[start[k]..start[k + 1]]`.
@@ -164,6 +176,13 @@ impl<'a> Rasterizer<'a> {
         } else {
             b.extent().length().max(1e-6)
         };
+        let mut vertex_material = vec![0u32; mesh.positions.len()];
+        for (t, tri) in mesh.triangles.iter().enumerate() {
+            for &v in tri {
+                vertex_material[v as usize] =
+                    mesh.polygons[mesh.triangle_polygon[t] as usize].material;
+            }
+        }
         Self {
             scene,
             shading: Shading {
@@ -174,6 +193,11 @@ impl<'a> Rasterizer<'a> {
             settings,
             projection: Projection::new(&scene.camera, 1e-5 * size),
             samples,
+            vertex_material,
+            clip: Vec::new(),
+            vertices: Vec::new(),
+            colours: Vec::new(),
+            bins: Vec::new(),
         }
     }
 
@@ -209,53 +233,27 @@ impl<'a> Rasterizer<'a> {
 
     /// Draws one frame into `out` (row-major, `width × height`), each pixel
     /// `convert`ed from the mean radiance of its samples.
-    pub fn frame<P: Copy + Send + Sync>(&self, out: &mut [P], convert: impl Fn(Rgb) -> P + Sync) {
+    pub fn frame<P: Copy + Send + Sync>(
+        &mut self,
+        out: &mut [P],
+        convert: impl Fn(Rgb) -> P + Sync,
+    ) {
         let (w, h) = (self.projection.width, self.projection.height);
         assert_eq!(out.len(), (w * h) as usize);
-        let mesh = &self.mesh;
-        let material = |t: u32| mesh.polygons[mesh.triangle_polygon[t as usize] as usize].material;
-        // Per-frame lighting of flat polygons or Gouraud vertices.
-        let colours: Vec<Rgb> = match self.settings.shading {
-            ShadingMode::Flat => mesh
-                .polygons
-                .par_iter()
-                .map(|p| self.shade(p.centroid, p.normal, p.material))
-                .collect(),
-            ShadingMode::Gouraud => {
-                let mut vertex_material = vec![0u32; mesh.positions.len()];
-                for (t, tri) in mesh.triangles.iter().enumerate() {
-                    for &v in tri {
-                        vertex_material[v as usize] = material(t as u32);
-                    }
-                }
-                let clamp = self.settings.clamp_vertex_colours;
-                (0..mesh.positions.len())
-                    .into_par_iter()
-                    .map(|v| {
-                        let c = self.shade(mesh.positions[v], mesh.normals[v], vertex_material[v]);
-                        if clamp {
-                            c.map(|x| x.clamp(0.0, 1.0))
-                        } else {
-                            c
-                        }
-                    })
-                    .collect()
-            }
-            ShadingMode::Phong => Vec::new(),
-        };
-        let background = convert(self.settings.background);
-        let bins = self.bin();
+        self.light();
+        self.bin();
+        let this = &*self;
+        let background = convert(this.settings.background);
         let tiles_x = w.div_ceil(TILE);
         out.par_chunks_mut((w * TILE) as usize)
             .enumerate()
             .for_each(|(band, rows)| {
-                let mut raster = tile::TileRaster::new(TILE, self.samples.len());
+                let mut raster = tile::TileRaster::new(TILE, this.samples.len());
                 for tx in 0..tiles_x {
-                    let tile_index = band as u32 * tiles_x + tx;
+                    let k = (band as u32 * tiles_x + tx) as usize;
                     let (x0, y0) = (tx * TILE, band as u32 * TILE);
                     let (tw, th) = (TILE.min(w - x0), TILE.min(h - y0));
-                    let k = tile_index as usize;
-                    if bins.iter().all(|b| b.start[k] == b.start[k + 1]) {
+                    if this.bins.iter().all(|b| b.start[k] == b.start[k + 1]) {
                         // Nothing drawn here: the background.
                         for py in 0..th {
                             rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize]
@@ -264,49 +262,96 @@ impl<'a> Rasterizer<'a> {
                         continue;
                     }
                     raster.clear(tw, th);
-                    for bin in &bins {
+                    for bin in &this.bins {
                         for &i in &bin.order[bin.start[k] as usize..bin.start[k + 1] as usize] {
                             raster.draw(
                                 &bin.triangles[i as usize],
+                                &bin.table,
                                 x0 as i64,
                                 y0 as i64,
-                                &self.samples,
-                                self.settings.interpolation,
+                                &this.samples,
+                                this.settings.interpolation,
                             );
                         }
                     }
-                    let spp = self.samples.len();
-                    for py in 0..th {
-                        let row = &mut rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize];
-                        let first = py as usize * tw as usize * spp;
-                        if spp == 1 {
-                            for (px, pixel) in row.iter_mut().enumerate() {
-                                *pixel = match raster.fragment(first + px) {
-                                    None => background,
-                                    Some(f) => convert(self.colour(&f, &colours)),
-                                };
-                            }
-                            continue;
-                        }
-                        for (px, pixel) in row.iter_mut().enumerate() {
-                            let mut sum = Rgb::BLACK;
-                            for s in first + px * spp..first + (px + 1) * spp {
-                                sum += match raster.fragment(s) {
-                                    None => self.settings.background,
-                                    Some(f) => self.colour(&f, &colours),
-                                };
-                            }
-                            *pixel = convert(sum / spp as f32);
-                        }
-                    }
+                    this.resolve(&raster, rows, x0, tw, th, background, &convert);
                 }
             });
     }
 
+    /// Writes the tile's pixels at column `x0` of the band `rows`.
+    #[allow(clippy::too_many_arguments)]
+    fn resolve<P: Copy>(
+        &self,
+        raster: &tile::TileRaster,
+        rows: &mut [P],
+        x0: u32,
+        tw: u32,
+        th: u32,
+        background: P,
+        convert: &impl Fn(Rgb) -> P,
+    ) {
+        let w = self.projection.width;
+        let spp = self.samples.len();
+        for py in 0..th {
+            let row = &mut rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize];
+            let first = py as usize * tw as usize * spp;
+            if spp == 1 {
+                for (px, pixel) in row.iter_mut().enumerate() {
+                    *pixel = match raster.fragment(first + px) {
+                        None => background,
+                        Some(f) => convert(self.colour(&f)),
+                    };
+                }
+                continue;
+            }
+            for (px, pixel) in row.iter_mut().enumerate() {
+                let mut sum = Rgb::BLACK;
+                for s in first + px * spp..first + (px + 1) * spp {
+                    sum += match raster.fragment(s) {
+                        None => self.settings.background,
+                        Some(f) => self.colour(&f),
+                    };
+                }
+                *pixel = convert(sum / spp as f32);
+            }
+        }
+    }
+
+    /// The per-frame lighting of flat polygons or Gouraud vertices.
+    fn light(&mut self) {
+        let mut colours = std::mem::take(&mut self.colours);
+        let mesh = &self.mesh;
+        match self.settings.shading {
+            ShadingMode::Flat => mesh
+                .polygons
+                .par_iter()
+                .map(|p| self.shade(p.centroid, p.normal, p.material))
+                .collect_into_vec(&mut colours),
+            ShadingMode::Gouraud => {
+                let clamp = self.settings.clamp_vertex_colours;
+                (0..mesh.positions.len())
+                    .into_par_iter()
+                    .map(|v| {
+                        let c =
+                            self.shade(mesh.positions[v], mesh.normals[v], self.vertex_material[v]);
+                        if clamp {
+                            c.map(|x| x.clamp(0.0, 1.0))
+                        } else {
+                            c
+                        }
+                    })
+                    .collect_into_vec(&mut colours)
+            }
+            ShadingMode::Phong => colours.clear(),
+        }
+        self.colours = colours;
+    }
+
     /// The radiance a fragment shows.
     #[inline]
-    fn colour(&self, f: &Fragment, colours: &[Rgb]) -> Rgb {
-        let mesh = &self.mesh;
+    fn colour(&self, f: &Fragment) -> Rgb {
+        let (mesh, colours) = (&self.mesh, &self.colours);
         let [i0, i1, i2] = mesh.triangles[f.triangle as usize].map(|v| v as usize);
         let b0 = 1.0 - f.b1 - f.b2;
         match self.settings.shading {
@@ -325,77 +370,80 @@ impl<'a> Rasterizer<'a> {
 
     /// Vertex transform, clipping, setup and binning, in parallel chunks of
     /// triangles kept in draw order.
-    fn bin(&self) -> Vec<Bin> {
-        let proj = &self.projection;
-        let clip: Vec<Vec4> = self
-            .mesh
+    fn bin(&mut self) {
+        let proj = self.projection;
+        self.mesh
             .positions
             .par_iter()
             .map(|&p| proj.clip(p))
-            .collect();
+            .collect_into_vec(&mut self.clip);
+        self.clip
+            .par_iter()
+            .map(|&c| proj.vertex(c))
+            .collect_into_vec(&mut self.vertices);
         let (w, h) = (proj.width as i64, proj.height as i64);
-        let tiles_x = (proj.width.div_ceil(TILE)) as i64;
-        let tiles = tiles_x * proj.height.div_ceil(TILE) as i64;
+        let tiles_x = proj.width.div_ceil(TILE) as i64;
+        let tiles_y = proj.height.div_ceil(TILE) as i64;
         let tile_fixed = TILE as i64 * setup::SUBPIXEL;
-        self.mesh
-            .triangles
-            .par_chunks(CHUNK)
+        let chunks = self.mesh.triangles.len().div_ceil(CHUNK);
+        self.bins.resize_with(chunks, Bin::default);
+        let (clip, vertices, cull) = (&self.clip, &self.vertices, self.settings.cull_backfaces);
+        self.bins
+            .par_iter_mut()
+            .zip(self.mesh.triangles.par_chunks(CHUNK))
             .enumerate()
-            .map(|(chunk, tris)| {
-                let mut triangles = Vec::with_capacity(tris.len());
+            .for_each(|(chunk, (bin, tris))| {
+                bin.triangles.clear();
+                bin.table.clear();
                 for (k, t) in tris.iter().enumerate() {
-                    let c = t.map(|v| clip[v as usize]);
                     let id = (chunk * CHUNK + k) as u32;
-                    setup::setup(proj, c, id, self.settings.cull_backfaces, &mut triangles);
+                    let v = t.map(|i| vertices[i as usize]);
+                    let c = || t.map(|i| clip[i as usize]);
+                    setup::setup(&proj, v, c, id, cull, &mut bin.triangles, &mut bin.table);
                 }
-                // Tiles each triangle's box touches, counted then grouped.
-                let range = |t: &ScreenTriangle| {
-                    let (x0, x1) = (
-                        *t.x.iter().min().unwrap() as i64,
-                        *t.x.iter().max().unwrap() as i64,
-                    );
-                    let (y0, y1) = (
-                        *t.y.iter().min().unwrap() as i64,
-                        *t.y.iter().max().unwrap() as i64,
-                    );
-                    let clamp_x = |v: i64| v.div_euclid(tile_fixed).clamp(0, tiles_x - 1);
-                    let clamp_y = |v: i64| v.div_euclid(tile_fixed).clamp(0, tiles / tiles_x - 1);
-                    let visible =
-                        x1 >= 0 && y1 >= 0 && x0 < w * setup::SUBPIXEL && y0 < h * setup::SUBPIXEL;
-                    visible.then(|| (clamp_x(x0), clamp_x(x1), clamp_y(y0), clamp_y(y1)))
-                };
-                let mut count = vec![0u32; tiles as usize + 1];
-                let ranges: Vec<_> = triangles.iter().map(range).collect();
-                for r in ranges.iter().flatten() {
-                    for ty in r.2..=r.3 {
-                        for tx in r.0..=r.1 {
-                            count[(ty * tiles_x + tx) as usize + 1] += 1;
+                // The tiles each triangle's box touches, counted, then the
+                // triangles grouped by tile (counting sort, order kept).
+                bin.ranges.clear();
+                bin.ranges.extend(bin.triangles.iter().map(|t| {
+                    let (x0, x1) = (t.x.iter().min().unwrap(), t.x.iter().max().unwrap());
+                    let (y0, y1) = (t.y.iter().min().unwrap(), t.y.iter().max().unwrap());
+                    let visible = *x1 >= 0
+                        && *y1 >= 0
+                        && (*x0 as i64) < w * setup::SUBPIXEL
+                        && (*y0 as i64) < h * setup::SUBPIXEL;
+                    let tx =
+                        |v: i32| (v as i64).div_euclid(tile_fixed).clamp(0, tiles_x - 1) as u32;
+                    let ty =
+                        |v: i32| (v as i64).div_euclid(tile_fixed).clamp(0, tiles_y - 1) as u32;
+                    visible.then(|| [tx(*x0), tx(*x1), ty(*y0), ty(*y1)])
+                }));
+                bin.start.clear();
+                bin.start.resize((tiles_x * tiles_y) as usize + 1, 0);
+                for [x0, x1, y0, y1] in bin.ranges.iter().flatten() {
+                    for ty in *y0..=*y1 {
+                        for tx in *x0..=*x1 {
+                            bin.start[(ty as i64 * tiles_x + tx as i64) as usize + 1] += 1;
                         }
                     }
                 }
-                for k in 1..count.len() {
-                    count[k] += count[k - 1];
+                for k in 1..bin.start.len() {
+                    bin.start[k] += bin.start[k - 1];
                 }
-                let start = count.clone();
-                let mut order = vec![0u32; *count.last().unwrap() as usize];
-                for (i, r) in ranges.iter().enumerate() {
-                    if let Some(r) = r {
-                        for ty in r.2..=r.3 {
-                            for tx in r.0..=r.1 {
-                                let slot = &mut count[(ty * tiles_x + tx) as usize];
-                                order[*slot as usize] = i as u32;
+                let total = *bin.start.last().unwrap() as usize;
+                bin.order.resize(total, 0);
+                let mut next = bin.start.clone();
+                for (i, r) in bin.ranges.iter().enumerate() {
+                    if let Some([x0, x1, y0, y1]) = r {
+                        for ty in *y0..=*y1 {
+                            for tx in *x0..=*x1 {
+                                let slot = &mut next[(ty as i64 * tiles_x + tx as i64) as usize];
+                                bin.order[*slot as usize] = i as u32;
                                 *slot += 1;
                             }
                         }
                     }
                 }
-                Bin {
-                    triangles,
-                    order,
-                    start,
-                }
-            })
-            .collect()
+            });
     }
 }
 
@@ -411,7 +459,7 @@ pub fn render(scene: &Scene) -> (Film, RenderStats) {
         background: s.background,
         clamp_vertex_colours: false,
     };
-    let r = Rasterizer::new(scene, settings, s.tessellation[0], s.tessellation[1]);
+    let mut r = Rasterizer::new(scene, settings, s.tessellation[0], s.tessellation[1]);
     let (w, h) = (scene.camera.width, scene.camera.height);
     let mut image = vec![Rgb::BLACK; (w * h) as usize];
     r.frame(&mut image, |l| l);

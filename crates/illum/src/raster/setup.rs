@@ -54,19 +54,71 @@ impl Projection {
         let d = p - self.eye;
         Vec4::new(d.dot(self.sx), d.dot(self.sy), d.dot(self.forward), 0.0)
     }
+}
 
-    /// Fixed-point screen position of a clip-space point with w > 0.
+/// A vertex after the vertex stage: its fixed-point screen position and
+/// 1/w where it lies inside the near plane and the guard band, and which of
+/// those planes it is outside of (bit k: plane k of [`PLANES`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ScreenVertex {
+    pub x: i32,
+    pub y: i32,
+    pub inv_w: f32,
+    pub outcode: u32,
+}
+
+/// The clipping planes as signed distances (≥ 0 inside): w = near, then
+/// x_c = ±G w, y_c = ±G w.
+const PLANES: [fn(Vec4, f32) -> f32; 5] = [
+    |c, near| c.z - near,
+    |c, _| GUARD * c.z - c.x,
+    |c, _| GUARD * c.z + c.x,
+    |c, _| GUARD * c.z - c.y,
+    |c, _| GUARD * c.z + c.y,
+];
+
+/// Rounds to the nearest integer, halves away from zero, without a libm call.
+#[inline]
+fn round(v: f32) -> i32 {
+    (v + 0.5f32.copysign(v)) as i32
+}
+
+impl Projection {
+    /// The vertex stage for clip-space point `c`.
     #[inline]
-    fn screen(&self, c: Vec4) -> (i32, i32) {
-        let inv = 1.0 / c.z;
-        let x = 0.5 * self.width as f32 * (1.0 + c.x * inv);
-        let y = 0.5 * self.height as f32 * (1.0 - c.y * inv);
-        (
-            (x * SUBPIXEL as f32).round() as i32,
-            (y * SUBPIXEL as f32).round() as i32,
-        )
+    pub fn vertex(&self, c: Vec4) -> ScreenVertex {
+        let mut outcode = 0;
+        for (k, plane) in PLANES.iter().enumerate() {
+            outcode |= ((plane(c, self.near) < 0.0) as u32) << k;
+        }
+        if outcode != 0 {
+            return ScreenVertex {
+                outcode,
+                ..Default::default()
+            };
+        }
+        self.project(c)
+    }
+
+    /// The fixed-point screen position and 1/w of a clip-space point with w > 0.
+    #[inline]
+    fn project(&self, c: Vec4) -> ScreenVertex {
+        let inv_w = 1.0 / c.z;
+        let x = 0.5 * self.width as f32 * (1.0 + c.x * inv_w);
+        let y = 0.5 * self.height as f32 * (1.0 - c.y * inv_w);
+        ScreenVertex {
+            x: round(x * SUBPIXEL as f32),
+            y: round(y * SUBPIXEL as f32),
+            inv_w,
+            outcode: 0,
+        }
     }
 }
+
+/// Where a screen triangle's barycentrics map to the scene triangle's.
+pub const IDENTITY: u32 = u32::MAX;
+/// The identity with vertices 1 and 2 exchanged.
+pub const SWAPPED: u32 = u32::MAX - 1;
 
 /// A triangle in screen space, ready to rasterize.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -79,51 +131,45 @@ pub struct ScreenTriangle {
     pub inv_w: [f32; 3],
     /// The scene triangle it draws.
     pub triangle: u32,
-    /// Barycentric weights in the scene triangle of each of the three
-    /// vertices (rows): the identity, permuted, unless clipped.
-    pub weights: [Vec3; 3],
+    /// [`IDENTITY`], [`SWAPPED`], or the index in the clipped-weights table
+    /// of the barycentric weights in the scene triangle of each vertex.
+    pub weights: u32,
 }
 
-/// Sets up scene triangle `triangle` with clip-space vertices `c`, pushing
-/// zero, one or (clipped) several screen triangles. `cull` drops triangles
-/// facing away from the camera (clockwise on screen).
+/// Sets up scene triangle `triangle` from its vertices `v` (clip space `c`),
+/// pushing zero, one or (clipped) several screen triangles to `out` and the
+/// weights of clipped ones to `table`. `cull` drops triangles facing away
+/// from the camera (clockwise on screen).
+#[allow(clippy::too_many_arguments)]
 pub fn setup(
     proj: &Projection,
-    c: [Vec4; 3],
+    v: [ScreenVertex; 3],
+    c: impl Fn() -> [Vec4; 3],
     triangle: u32,
     cull: bool,
     out: &mut Vec<ScreenTriangle>,
+    table: &mut Vec<[Vec3; 3]>,
 ) {
-    let g = GUARD;
-    let planes: [fn(Vec4, f32, f32) -> f32; 5] = [
-        |c, near, _| c.z - near,
-        |c, _, g| g * c.z - c.x,
-        |c, _, g| g * c.z + c.x,
-        |c, _, g| g * c.z - c.y,
-        |c, _, g| g * c.z + c.y,
-    ];
-    let near = proj.near;
-    let outside = |p: &fn(Vec4, f32, f32) -> f32, v: Vec4| p(v, near, g) < 0.0;
-    // Trivially rejected: all three vertices outside one plane.
-    if planes.iter().any(|p| c.iter().all(|&v| outside(p, v))) {
-        return;
+    if v[0].outcode & v[1].outcode & v[2].outcode != 0 {
+        return; // all three outside one plane
     }
-    let identity = [Vec3::X, Vec3::Y, Vec3::Z];
-    if !planes.iter().any(|p| c.iter().any(|&v| outside(p, v))) {
-        emit(proj, c, identity, triangle, cull, out);
+    if v[0].outcode | v[1].outcode | v[2].outcode == 0 {
+        emit(v, None, triangle, cull, out, table);
         return;
     }
     // Sutherland–Hodgman against the planes a vertex violates.
-    let mut poly: Vec<(Vec4, Vec3)> = c.iter().copied().zip(identity).collect();
-    for p in &planes {
-        if poly.iter().all(|&(v, _)| !outside(p, v)) {
+    let identity = [Vec3::X, Vec3::Y, Vec3::Z];
+    let mut poly: Vec<(Vec4, Vec3)> = c().into_iter().zip(identity).collect();
+    let near = proj.near;
+    for p in &PLANES {
+        if poly.iter().all(|&(v, _)| p(v, near) >= 0.0) {
             continue;
         }
         let mut next = Vec::with_capacity(poly.len() + 1);
         for k in 0..poly.len() {
             let (a, wa) = poly[k];
             let (b, wb) = poly[(k + 1) % poly.len()];
-            let (da, db) = (p(a, near, g), p(b, near, g));
+            let (da, db) = (p(a, near), p(b, near));
             if da >= 0.0 {
                 next.push((a, wa));
             }
@@ -138,30 +184,29 @@ pub fn setup(
         }
     }
     for k in 1..poly.len() - 1 {
-        let (v, w): (Vec<Vec4>, Vec<Vec3>) = [poly[0], poly[k], poly[k + 1]].into_iter().unzip();
+        let corners = [poly[0], poly[k], poly[k + 1]];
+        // Inside every plane now, up to rounding.
+        let sv = corners.map(|(c, _)| proj.project(Vec4::new(c.x, c.y, c.z.max(near), 0.0)));
         emit(
-            proj,
-            [v[0], v[1], v[2]],
-            [w[0], w[1], w[2]],
+            sv,
+            Some(corners.map(|(_, w)| w)),
             triangle,
             cull,
             out,
+            table,
         );
     }
 }
 
 fn emit(
-    proj: &Projection,
-    c: [Vec4; 3],
-    mut weights: [Vec3; 3],
+    v: [ScreenVertex; 3],
+    weights: Option<[Vec3; 3]>,
     triangle: u32,
     cull: bool,
     out: &mut Vec<ScreenTriangle>,
+    table: &mut Vec<[Vec3; 3]>,
 ) {
-    let s = c.map(|v| proj.screen(v));
-    let mut x = s.map(|p| p.0);
-    let mut y = s.map(|p| p.1);
-    let mut inv_w = c.map(|v| 1.0 / v.z);
+    let (x, y) = (v.map(|p| p.x), v.map(|p| p.y));
     let area =
         (x[1] - x[0]) as i64 * (y[2] - y[0]) as i64 - (y[1] - y[0]) as i64 * (x[2] - x[0]) as i64;
     // Counter-clockwise in the world as seen by the camera is clockwise on
@@ -169,16 +214,20 @@ fn emit(
     if area == 0 || (cull && area > 0) {
         return;
     }
-    if area < 0 {
-        x.swap(1, 2);
-        y.swap(1, 2);
-        inv_w.swap(1, 2);
-        weights.swap(1, 2);
-    }
+    let swap = area < 0;
+    let order = if swap { [0, 2, 1] } else { [0, 1, 2] };
+    let weights = match weights {
+        None if swap => SWAPPED,
+        None => IDENTITY,
+        Some(w) => {
+            table.push(order.map(|k| w[k]));
+            table.len() as u32 - 1
+        }
+    };
     out.push(ScreenTriangle {
-        x,
-        y,
-        inv_w,
+        x: order.map(|k| x[k]),
+        y: order.map(|k| y[k]),
+        inv_w: order.map(|k| v[k].inv_w),
         triangle,
         weights,
     });
@@ -198,7 +247,8 @@ mod tests {
         let proj = Projection::new(&cam, 0.01);
         for film in [glam::Vec2::new(3.5, 60.25), glam::Vec2::new(40.0, 10.0)] {
             let p = cam.ray(film).at(7.0);
-            let (x, y) = proj.screen(proj.clip(p));
+            let v = proj.vertex(proj.clip(p));
+            let (x, y) = (v.x, v.y);
             assert!((x as f32 / 256.0 - film.x).abs() < 1e-2, "{x} vs {film}");
             assert!((y as f32 / 256.0 - film.y).abs() < 1e-2, "{y} vs {film}");
         }
@@ -213,16 +263,24 @@ mod tests {
             Vec3::new(1.0, -1.0, -2.0),
             Vec3::new(0.0, -1.0, 2.0),
         ];
-        let mut out = Vec::new();
-        setup(&proj, tri.map(|p| proj.clip(p)), 7, false, &mut out);
+        let (mut out, mut table) = (Vec::new(), Vec::new());
+        let clip = tri.map(|p| proj.clip(p));
+        setup(
+            &proj,
+            clip.map(|c| proj.vertex(c)),
+            || clip,
+            7,
+            false,
+            &mut out,
+            &mut table,
+        );
         assert_eq!(out.len(), 2, "a quad after clipping, two triangles");
         for t in &out {
             assert_eq!(t.triangle, 7);
-            for k in 0..3 {
+            for (inv_w, w) in t.inv_w.iter().zip(table[t.weights as usize]) {
                 // Every vertex is in front of the near plane, and its
                 // weights reproduce its position on the original triangle.
-                assert!(1.0 / t.inv_w[k] >= 0.1 - 1e-5);
-                let w = t.weights[k];
+                assert!(1.0 / inv_w >= 0.1 - 1e-5);
                 assert!((w.x + w.y + w.z - 1.0).abs() < 1e-5);
                 let p = w.x * tri[0] + w.y * tri[1] + w.z * tri[2];
                 assert!(p.z <= -0.1 + 1e-4, "{p}");
@@ -230,8 +288,16 @@ mod tests {
         }
         // Entirely behind: nothing.
         out.clear();
-        let behind = tri.map(|p| Vec3::new(p.x, p.y, 5.0));
-        setup(&proj, behind.map(|p| proj.clip(p)), 0, false, &mut out);
+        let behind = tri.map(|p| proj.clip(Vec3::new(p.x, p.y, 5.0)));
+        setup(
+            &proj,
+            behind.map(|c| proj.vertex(c)),
+            || behind,
+            0,
+            false,
+            &mut out,
+            &mut table,
+        );
         assert!(out.is_empty());
     }
 }

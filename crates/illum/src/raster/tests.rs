@@ -22,8 +22,21 @@ fn projection() -> Projection {
 }
 
 fn screen(c: [Vec4; 3], id: u32) -> Vec<ScreenTriangle> {
-    let mut out = Vec::new();
-    setup(&projection(), c, id, false, &mut out);
+    let proj = projection();
+    let (mut out, mut table) = (Vec::new(), Vec::new());
+    setup(
+        &proj,
+        c.map(|v| proj.vertex(v)),
+        || c,
+        id,
+        false,
+        &mut out,
+        &mut table,
+    );
+    assert!(
+        table.is_empty(),
+        "the tests' screen triangles need no clipping"
+    );
     out
 }
 
@@ -33,7 +46,7 @@ fn coverage(tris: &[ScreenTriangle]) -> Vec<u32> {
     for t in tris {
         let mut r = TileRaster::new(W, 1);
         r.clear(W, W);
-        r.draw(t, 0, 0, &[(128, 128)], Interpolation::Perspective);
+        r.draw(t, &[], 0, 0, &[(128, 128)], Interpolation::Perspective);
         for (i, c) in count.iter_mut().enumerate() {
             *c += r.fragment(i).is_some() as u32;
         }
@@ -136,7 +149,7 @@ fn the_nearer_triangle_wins_in_either_order() {
         let mut r = TileRaster::new(W, 1);
         r.clear(W, W);
         for t in order {
-            r.draw(t, 0, 0, &[(128, 128)], Interpolation::Perspective);
+            r.draw(t, &[], 0, 0, &[(128, 128)], Interpolation::Perspective);
         }
         // (20, 20) is inside both; (40, 35) only in the far one.
         assert_eq!(r.fragment(20 * W as usize + 20).unwrap().triangle, 1);
@@ -162,8 +175,17 @@ fn perspective_correct_interpolation_finds_the_point_the_camera_ray_hits() {
         Vec3::new(3.0, -1.0, -1.2),
         Vec3::new(0.0, -1.0, -30.0),
     ];
-    let mut tris = Vec::new();
-    setup(&proj, p.map(|v| proj.clip(v)), 0, false, &mut tris);
+    let (mut tris, mut table) = (Vec::new(), Vec::new());
+    let clip = p.map(|v| proj.clip(v));
+    setup(
+        &proj,
+        clip.map(|c| proj.vertex(c)),
+        || clip,
+        0,
+        false,
+        &mut tris,
+        &mut table,
+    );
     let pixel = (40usize, 45usize);
     let ray = cam.ray(Vec2::new(pixel.0 as f32 + 0.5, pixel.1 as f32 + 0.5));
     let t = (-1.0 - ray.o.y) / ray.d.y; // the plane y = −1
@@ -171,7 +193,7 @@ fn perspective_correct_interpolation_finds_the_point_the_camera_ray_hits() {
     let error = |interpolation| {
         let mut r = TileRaster::new(W, 1);
         r.clear(W, W);
-        r.draw(&tris[0], 0, 0, &[(128, 128)], interpolation);
+        r.draw(&tris[0], &table, 0, 0, &[(128, 128)], interpolation);
         (point_of(&r, pixel.1 * W as usize + pixel.0, p) - want).length()
     };
     let perspective = error(Interpolation::Perspective);
@@ -193,7 +215,7 @@ fn render(text: &str, shading: ShadingMode) -> Vec<Rgb> {
         background: Rgb::BLACK,
         clamp_vertex_colours: false,
     };
-    let r = Rasterizer::new(
+    let mut r = Rasterizer::new(
         &s,
         settings,
         s.settings.tessellation[0],

@@ -10,7 +10,9 @@
 //! ones weight each by its vertex's 1/w and renormalize; depth is the
 //! interpolated 1/w, the larger nearer, ties kept by the first drawn.
 
-use super::setup::{SUBPIXEL, ScreenTriangle};
+use glam::Vec3;
+
+use super::setup::{IDENTITY, SUBPIXEL, SWAPPED, ScreenTriangle};
 use super::{Fragment, Interpolation};
 
 pub struct TileRaster {
@@ -62,10 +64,13 @@ impl TileRaster {
         })
     }
 
-    /// Draws triangle `t` into the tile whose top-left pixel is (x0, y0).
+    /// Draws triangle `t` into the tile whose top-left pixel is (x0, y0);
+    /// `table` holds the weights of clipped triangles.
+    #[allow(clippy::too_many_arguments)]
     pub fn draw(
         &mut self,
         t: &ScreenTriangle,
+        table: &[[Vec3; 3]],
         x0: i64,
         y0: i64,
         samples: &[(i64, i64)],
@@ -109,7 +114,7 @@ impl TileRaster {
                 for _ in px0..=px1 {
                     if (w[0] | w[1] | w[2]) >= 0 {
                         let unbiased = [w[0] - e[0].3, w[1] - e[1].3, w[2] - e[2].3];
-                        self.write(t, slot, unbiased, inv_area, interpolation);
+                        self.write(t, table, slot, unbiased, inv_area, interpolation);
                     }
                     for k in 0..3 {
                         w[k] += step[k];
@@ -123,9 +128,11 @@ impl TileRaster {
     /// The depth test and, if nearer, the fragment of sample `slot` with
     /// edge values `w` (the barycentrics times the area).
     #[inline]
+    #[allow(clippy::too_many_arguments)]
     fn write(
         &mut self,
         t: &ScreenTriangle,
+        table: &[[Vec3; 3]],
         slot: usize,
         w: [i64; 3],
         inv_area: f32,
@@ -145,8 +152,15 @@ impl TileRaster {
             }
             Interpolation::Screen => w.map(|v| v as f32 * inv_area),
         };
-        let orig = b[0] * t.weights[0] + b[1] * t.weights[1] + b[2] * t.weights[2];
         self.triangle[slot] = t.triangle;
-        self.weights[slot] = [orig.y, orig.z];
+        self.weights[slot] = match t.weights {
+            IDENTITY => [b[1], b[2]],
+            SWAPPED => [b[2], b[1]],
+            i => {
+                let w = &table[i as usize];
+                let orig = b[0] * w[0] + b[1] * w[1] + b[2] * w[2];
+                [orig.y, orig.z]
+            }
+        };
     }
 }
