@@ -7,6 +7,7 @@
 mod args;
 mod bench;
 mod brdf;
+mod compare;
 mod compare_images;
 mod plot;
 mod radiometry;
@@ -45,6 +46,9 @@ enum Command {
     /// Lighting models: evaluate f_r, measure the albedo, plot lobes.
     #[command(subcommand)]
     Brdf(brdf::Command),
+    /// Render variants of a scene side by side: shading methods (flat,
+    /// Gouraud, Phong), lighting models or renderers, one labelled panel each.
+    Compare(compare::Args),
     /// Compare an image with a reference (EXR or PFM): per-channel means,
     /// relative mean difference, RMSE.
     CompareImages(compare_images::Args),
@@ -68,6 +72,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Bench(cmd) => bench::run(cmd),
         Command::Radiometry(args) => radiometry::run(args),
         Command::Brdf(cmd) => brdf::run(cmd),
+        Command::Compare(args) => compare::run(args),
         Command::CompareImages(args) => compare_images::run(args),
     }
 }

@@ -12,6 +12,11 @@ use crate::BadInput;
 /// Writes an SVG document to `path` as SVG text or, for `.png`, rasterized
 /// at twice its size (text in the system's sans-serif font).
 pub fn save(svg: &str, path: &Path) -> Result<()> {
+    save_at(svg, path, 2.0)
+}
+
+/// [`save`] with the PNG rasterized at `scale` times the SVG's size.
+pub fn save_at(svg: &str, path: &Path, scale: f32) -> Result<()> {
     let ext = path
         .extension()
         .and_then(|e| e.to_str())
@@ -36,13 +41,13 @@ pub fn save(svg: &str, path: &Path) -> Result<()> {
             let size = tree
                 .size()
                 .to_int_size()
-                .scale_by(2.0)
+                .scale_by(scale)
                 .context("image size")?;
             let mut pixmap =
                 resvg::tiny_skia::Pixmap::new(size.width(), size.height()).context("image size")?;
             resvg::render(
                 &tree,
-                resvg::tiny_skia::Transform::from_scale(2.0, 2.0),
+                resvg::tiny_skia::Transform::from_scale(scale, scale),
                 &mut pixmap.as_mut(),
             );
             pixmap
@@ -407,7 +412,7 @@ fn ramp_rgb(t: f64) -> [u8; 3] {
 }
 
 /// Standard base64 (RFC 4648) with padding.
-fn base64(bytes: &[u8]) -> String {
+pub fn base64(bytes: &[u8]) -> String {
     const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
     for c in bytes.chunks(3) {
@@ -500,7 +505,7 @@ impl Heatmap {
 }
 
 /// The opening of an SVG document: white background and a centred title.
-fn svg_open(width: f64, height: f64, title: &str, title_size: u32) -> String {
+pub fn svg_open(width: f64, height: f64, title: &str, title_size: u32) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,

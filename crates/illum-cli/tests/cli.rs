@@ -687,3 +687,42 @@ fn compare_images_diff_is_black_where_equal_red_where_brighter_blue_where_darker
     );
     assert_eq!(img.get_pixel(1, 1).0, [0, 0, 0]);
 }
+
+#[test]
+fn compare_puts_the_shading_methods_side_by_side() {
+    let dir = workdir("compare");
+    let out = dir.join("cmp.png");
+    let o = illum(
+        &[
+            "compare",
+            "--shading",
+            "flat,gouraud,phong",
+            "--res",
+            "40x30",
+            "--spp",
+            "1",
+            "-o",
+            out.to_str().unwrap(),
+        ],
+        &dir,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    // Three 40-pixel panels with 8-pixel gaps; 30 pixels of labels on top.
+    assert_eq!(png_size(&out), (3 * 40 + 4 * 8, 30 + 30 + 8));
+    let o = illum(
+        &[
+            "compare",
+            "--shading",
+            "wireframe",
+            "-o",
+            out.to_str().unwrap(),
+        ],
+        &dir,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("flat, gouraud, phong"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -1,0 +1,223 @@
+//! `illum compare SCENE --shading flat,gouraud,phong -o cmp.png`: the same
+//! scene rendered in several variants, side by side with labels — the
+//! course's comparison figure of the three shading methods, and the same
+//! across lighting models (`--model`) and renderers (`--renderer`).
+//!
+//! The variants are every combination of the lists given. `--model NAME`
+//! replaces every material's lighting model by NAME with the material's own
+//! colour (its ambient reflectance r_a) as the diffuse colour and these
+//! defaults: Phong and Blinn–Phong (course form) r_s = 0.5, m = 40;
+//! Cook–Torrance a dielectric (n = 1.5) of roughness 0.2; emission kept.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Result;
+
+use crate::BadInput;
+use crate::plot::{base64, save_at, svg_open};
+use illum::brdf::Brdf;
+use illum::raster::ShadingMode;
+use illum::scene::{self, RendererKind, Scene};
+use illum::spectrum::Rgb;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Scene file; without it, the built-in default scene.
+    scene: Option<PathBuf>,
+    /// Shading methods of the rasterizer, comma-separated: flat, gouraud,
+    /// phong (implies --renderer raster unless given).
+    #[arg(long, value_delimiter = ',', value_name = "LIST")]
+    shading: Vec<String>,
+    /// Lighting models, comma-separated: lambert, phong, blinn-phong,
+    /// cook-torrance, mirror.
+    #[arg(long, value_delimiter = ',', value_name = "LIST")]
+    model: Vec<String>,
+    /// Renderers, comma-separated: direct, raster.
+    #[arg(long, value_delimiter = ',', value_name = "LIST")]
+    renderer: Vec<String>,
+    /// Output: .png (one pixel per rendered pixel) or .svg.
+    #[arg(short, long, value_name = "OUT")]
+    output: PathBuf,
+    /// Size of each panel, WIDTHxHEIGHT (default: the scene's).
+    #[arg(long, value_name = "WxH", value_parser = crate::render::parse_resolution)]
+    res: Option<(u32, u32)>,
+    /// Samples per pixel (default: the scene's).
+    #[arg(long, value_name = "N")]
+    spp: Option<u32>,
+    /// Exposure in stops.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    exposure: f32,
+}
+
+/// One panel: its label and the scene to render.
+struct Variant {
+    label: String,
+    scene: Scene,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let base = match &args.scene {
+        Some(p) => scene::load(p)?,
+        None => scene::default_scene()?,
+    };
+    let mut base = base;
+    if let Some((w, h)) = args.res {
+        base.camera = base.camera.with_resolution(w, h)?;
+    }
+    if let Some(spp) = args.spp {
+        if spp == 0 || spp > scene::MAX_SPP {
+            return Err(BadInput(format!("--spp {spp}: must be in 1..={}", scene::MAX_SPP)).into());
+        }
+        base.settings.spp = spp;
+    }
+    let variants = variants(&base, &args)?;
+    if variants.is_empty() {
+        return Err(BadInput("give at least one of --shading, --model, --renderer".into()).into());
+    }
+    let (w, h) = (base.camera.width, base.camera.height);
+    let scale = args.exposure.exp2();
+    let mut panels = Vec::new();
+    for v in &variants {
+        let (film, stats) = illum::render::render(&v.scene, &|_, _| {});
+        let mut img = image::RgbImage::new(w, h);
+        for (i, p) in film.pixels().iter().enumerate() {
+            let px = [p.r, p.g, p.b].map(|c| illum::film::encode_8bit(c, scale, None));
+            img.put_pixel(i as u32 % w, i as u32 / w, image::Rgb(px));
+        }
+        let mut png = Vec::new();
+        img.write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)?;
+        eprintln!("{}: {:.3} s", v.label, stats.elapsed.as_secs_f64());
+        panels.push((v.label.clone(), png));
+    }
+    save_at(&figure(w, h, &panels), &args.output, 1.0)
+}
+
+/// The panels in a row, each with its label above.
+fn figure(w: u32, h: u32, panels: &[(String, Vec<u8>)]) -> String {
+    use std::fmt::Write;
+    let (gap, top) = (8.0, 30.0);
+    let width = panels.len() as f64 * (w as f64 + gap) + gap;
+    let height = h as f64 + top + gap;
+    let mut s = svg_open(width, height, "", 14);
+    for (k, (label, png)) in panels.iter().enumerate() {
+        let x = gap + k as f64 * (w as f64 + gap);
+        let _ = writeln!(
+            s,
+            r#"<text x="{}" y="{}" text-anchor="middle" font-size="15">{}</text>"#,
+            x + w as f64 / 2.0,
+            top - 9.0,
+            label
+        );
+        let _ = writeln!(
+            s,
+            r#"<image x="{x}" y="{top}" width="{w}" height="{h}" style="image-rendering:pixelated" href="data:image/png;base64,{}"/>"#,
+            base64(png)
+        );
+    }
+    s.push_str("</svg>\n");
+    s
+}
+
+fn variants(base: &Scene, args: &Args) -> Result<Vec<Variant>> {
+    let bad = |flag: &str, v: &str, names: &[&str]| {
+        BadInput(format!(
+            "--{flag} {v}: expected one of: {}",
+            names.join(", ")
+        ))
+    };
+    let renderers: Vec<Option<RendererKind>> = if args.renderer.is_empty() {
+        vec![None]
+    } else {
+        args.renderer
+            .iter()
+            .map(|r| {
+                RendererKind::from_name(r)
+                    .map(Some)
+                    .ok_or_else(|| bad("renderer", r, RendererKind::NAMES))
+            })
+            .collect::<Result<_, _>>()?
+    };
+    let shadings: Vec<Option<ShadingMode>> = if args.shading.is_empty() {
+        vec![None]
+    } else {
+        args.shading
+            .iter()
+            .map(|s| {
+                ShadingMode::from_name(s)
+                    .map(Some)
+                    .ok_or_else(|| bad("shading", s, ShadingMode::NAMES))
+            })
+            .collect::<Result<_, _>>()?
+    };
+    let models: Vec<Option<&str>> = if args.model.is_empty() {
+        vec![None]
+    } else {
+        args.model.iter().map(|m| Some(m.as_str())).collect()
+    };
+    if args.renderer.is_empty() && args.shading.is_empty() && args.model.is_empty() {
+        return Ok(Vec::new());
+    }
+    let mut out = Vec::new();
+    for r in &renderers {
+        for s in &shadings {
+            for m in &models {
+                let mut scene = base.clone();
+                let mut label = Vec::new();
+                if let Some(r) = r {
+                    scene.settings.renderer = *r;
+                    label.push(RendererKind::NAMES[*r as usize].to_string());
+                } else if s.is_some() {
+                    scene.settings.renderer = RendererKind::Raster;
+                }
+                if let Some(s) = s {
+                    scene.settings.shading = *s;
+                    label.push(format!("{} shading", s.name()));
+                }
+                if let Some(m) = m {
+                    replace_models(&mut scene, m)?;
+                    label.push(m.to_string());
+                }
+                if scene.settings.renderer == RendererKind::Raster {
+                    scene.settings.spectral = false;
+                }
+                out.push(Variant {
+                    label: label.join(" · "),
+                    scene,
+                });
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Every material's model replaced by `name` with the material's colour.
+fn replace_models(scene: &mut Scene, name: &str) -> Result<()> {
+    for m in &mut scene.materials {
+        let c = m.model.ambient_reflectance();
+        let c = if c.is_black() { Rgb::gray(0.5) } else { c };
+        let colour = format!("[{}, {}, {}]", c.r, c.g, c.b);
+        let snippet = match name {
+            "lambert" => format!(r#"model = "lambert", reflectance = {colour}"#),
+            "phong" | "blinn-phong" => {
+                format!(
+                    r#"model = "{name}", diffuse = {colour}, ambient = {colour}, specular = 0.5, exponent = 40"#
+                )
+            }
+            "cook-torrance" => {
+                format!(
+                    r#"model = "cook-torrance", diffuse = {colour}, ior = 1.5, roughness = 0.2"#
+                )
+            }
+            "mirror" => r#"model = "mirror""#.to_string(),
+            other => {
+                return Err(BadInput(format!(
+                    "--model {other}: expected one of: {}",
+                    scene::MODELS.join(", ")
+                ))
+                .into());
+            }
+        };
+        m.model = scene::parse_material(&snippet, Path::new("--model"))?.model;
+    }
+    Ok(())
+}
