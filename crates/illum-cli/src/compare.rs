@@ -3,7 +3,8 @@
 //! course's comparison figure of the three shading methods, and the same
 //! across lighting models (`--model`) and renderers (`--renderer`).
 //!
-//! The variants are every combination of the lists given. `--model NAME`
+//! The variants are every combination of the lists given (also
+//! `--interpolation perspective,screen`). `--model NAME`
 //! replaces every material's lighting model by NAME with the material's own
 //! colour (its ambient reflectance r_a) as the diffuse colour and these
 //! defaults: Phong and Blinn–Phong (course form) r_s = 0.5, m = 40;
@@ -16,7 +17,7 @@ use anyhow::Result;
 use crate::BadInput;
 use crate::plot::{base64, save_at, svg_open};
 use illum::brdf::Brdf;
-use illum::raster::ShadingMode;
+use illum::raster::{Interpolation, ShadingMode};
 use illum::scene::{self, RendererKind, Scene};
 use illum::spectrum::Rgb;
 
@@ -35,6 +36,10 @@ pub struct Args {
     /// Renderers, comma-separated: direct, raster.
     #[arg(long, value_delimiter = ',', value_name = "LIST")]
     renderer: Vec<String>,
+    /// The rasterizer's interpolation, comma-separated: perspective, screen
+    /// (implies --renderer raster unless given).
+    #[arg(long, value_delimiter = ',', value_name = "LIST")]
+    interpolation: Vec<String>,
     /// Output: .png (one pixel per rendered pixel) or .svg.
     #[arg(short, long, value_name = "OUT")]
     output: PathBuf,
@@ -149,29 +154,60 @@ fn variants(base: &Scene, args: &Args) -> Result<Vec<Variant>> {
             })
             .collect::<Result<_, _>>()?
     };
+    let interpolations: Vec<Option<Interpolation>> = if args.interpolation.is_empty() {
+        vec![None]
+    } else {
+        args.interpolation
+            .iter()
+            .map(|i| {
+                Interpolation::from_name(i)
+                    .map(Some)
+                    .ok_or_else(|| bad("interpolation", i, Interpolation::NAMES))
+            })
+            .collect::<Result<_, _>>()?
+    };
     let models: Vec<Option<&str>> = if args.model.is_empty() {
         vec![None]
     } else {
         args.model.iter().map(|m| Some(m.as_str())).collect()
     };
-    if args.renderer.is_empty() && args.shading.is_empty() && args.model.is_empty() {
+    if args.renderer.is_empty()
+        && args.shading.is_empty()
+        && args.model.is_empty()
+        && args.interpolation.is_empty()
+    {
         return Ok(Vec::new());
     }
     let mut out = Vec::new();
+    let mut combinations = Vec::new();
     for r in &renderers {
         for s in &shadings {
+            for i in &interpolations {
+                combinations.push((r, s, i));
+            }
+        }
+    }
+    for (r, s, i) in combinations {
+        {
             for m in &models {
                 let mut scene = base.clone();
                 let mut label = Vec::new();
                 if let Some(r) = r {
                     scene.settings.renderer = *r;
                     label.push(RendererKind::NAMES[*r as usize].to_string());
-                } else if s.is_some() {
+                } else if s.is_some() || i.is_some() {
                     scene.settings.renderer = RendererKind::Raster;
                 }
                 if let Some(s) = s {
                     scene.settings.shading = *s;
                     label.push(format!("{} shading", s.name()));
+                }
+                if let Some(i) = i {
+                    scene.settings.interpolation = *i;
+                    label.push(format!(
+                        "{} interpolation",
+                        Interpolation::NAMES[*i as usize]
+                    ));
                 }
                 if let Some(m) = m {
                     replace_models(&mut scene, m)?;

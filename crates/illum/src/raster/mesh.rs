@@ -7,7 +7,11 @@
 //! llvmpipe peer's `uv_sphere()`: rings of latitude from the north pole,
 //! the seam column repeated, the poles' degenerate triangles left out),
 //! disks fans of `segments` triangles. A mesh without vertex normals gets
-//! area-weighted averages of the face normals at each shared vertex.
+//! area-weighted averages of the face normals around each vertex, over the
+//! faces within the crease angle of the face at hand: a vertex on an edge
+//! sharper than that is split, so a box keeps its flat faces.
+
+use std::collections::HashMap;
 
 use glam::Vec3;
 
@@ -37,11 +41,14 @@ pub struct RasterMesh {
 
 impl RasterMesh {
     /// Every object of the scene; spheres with `rings` × `segments`
-    /// vertices' worth of tessellation, disks with `segments` triangles.
+    /// vertices' worth of tessellation, disks with `segments` triangles;
+    /// meshes without normals smoothed within the scene's crease angle.
     pub fn of_scene(scene: &Scene, rings: u32, segments: u32) -> Self {
+        let cos_crease = scene.settings.crease_angle.to_radians().cos();
         let mut out = Self::default();
         for obj in &scene.objects {
             let mesh = match &obj.geometry {
+                Geometry::Mesh(m) if m.normals.is_none() => smooth(m, cos_crease),
                 Geometry::Mesh(m) => m.clone(),
                 Geometry::Sphere(s) => sphere(s, rings, segments),
                 Geometry::Disk(d) => disk(d, segments),
@@ -51,13 +58,14 @@ impl RasterMesh {
         out
     }
 
-    /// Adds a mesh drawn with `material`.
+    /// Adds a mesh drawn with `material` (without normals: smoothed at any
+    /// angle).
     pub fn append(&mut self, mesh: &Mesh, material: u32) {
+        if mesh.normals.is_none() {
+            return self.append(&smooth(mesh, -1.0), material);
+        }
         let base = self.positions.len() as u32;
-        let normals = match &mesh.normals {
-            Some(n) => n.clone(),
-            None => smooth_normals(mesh),
-        };
+        let normals = mesh.normals.clone().expect("normals");
         self.positions.extend(&mesh.positions);
         self.normals
             .extend(normals.iter().map(|n| n.normalize_or_zero()));
@@ -96,18 +104,77 @@ impl RasterMesh {
     }
 }
 
-/// Area-weighted vertex normals: Σ (p1 − p0) × (p2 − p0) over the faces
-/// that share the vertex, normalized.
-fn smooth_normals(mesh: &Mesh) -> Vec<Vec3> {
-    let mut n = vec![Vec3::ZERO; mesh.positions.len()];
-    for (i, t) in mesh.indices.iter().enumerate() {
-        let [p0, p1, p2] = mesh.triangle(i);
-        let cross = (p1 - p0).cross(p2 - p0);
+/// The mesh with vertex normals: at each corner of a triangle t, the
+/// normalized Σ α_f n_f over the faces f around the vertex with
+/// n_f · n_t ≥ cos(crease), α_f the face's angle at the vertex (angle
+/// weighting: a quad counts the same however it is cut); corners of one vertex
+/// that get different normals become separate vertices. Vertices at the
+/// same position count as one (a mesh need not share them).
+pub fn smooth(mesh: &Mesh, cos_crease: f32) -> Mesh {
+    let mut weld: HashMap<[u32; 3], u32> = HashMap::new();
+    let canonical: Vec<u32> = mesh
+        .positions
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            *weld
+                .entry(p.to_array().map(f32::to_bits))
+                .or_insert(i as u32)
+        })
+        .collect();
+    let indices: Vec<[u32; 3]> = mesh
+        .indices
+        .iter()
+        .map(|t| t.map(|v| canonical[v as usize]))
+        .collect();
+    let unit: Vec<Vec3> = (0..mesh.triangle_count())
+        .map(|i| mesh.face_normal(i))
+        .collect();
+    // The faces around each vertex (compressed rows).
+    let mut start = vec![0usize; mesh.positions.len() + 1];
+    for t in &indices {
         for &v in t {
-            n[v as usize] += cross;
+            start[v as usize + 1] += 1;
         }
     }
-    n.iter().map(|v| v.normalize_or_zero()).collect()
+    for k in 1..start.len() {
+        start[k] += start[k - 1];
+    }
+    let mut faces = vec![0u32; start[mesh.positions.len()]];
+    let mut next = start.clone();
+    for (f, t) in indices.iter().enumerate() {
+        for &v in t {
+            faces[next[v as usize]] = f as u32;
+            next[v as usize] += 1;
+        }
+    }
+    let mut out = Mesh {
+        positions: Vec::with_capacity(mesh.positions.len()),
+        normals: Some(Vec::with_capacity(mesh.positions.len())),
+        indices: Vec::with_capacity(mesh.indices.len()),
+        polygons: mesh.polygons.clone(),
+    };
+    let mut seen: HashMap<(u32, [u32; 3]), u32> = HashMap::new();
+    for (t, tri) in indices.iter().enumerate() {
+        let corner = tri.map(|v| {
+            let around = &faces[start[v as usize]..start[v as usize + 1]];
+            let n = around
+                .iter()
+                .filter(|&&f| unit[f as usize].dot(unit[t]) >= cos_crease)
+                .map(|&f| unit[f as usize] * corner_angle(&mesh.positions, &indices[f as usize], v))
+                .sum::<Vec3>()
+                .normalize_or_zero();
+            *seen
+                .entry((v, n.to_array().map(f32::to_bits)))
+                .or_insert_with(|| {
+                    out.positions.push(mesh.positions[v as usize]);
+                    out.normals.as_mut().expect("normals").push(n);
+                    out.positions.len() as u32 - 1
+                })
+        });
+        out.indices.push(corner);
+    }
+    out
 }
 
 /// The unit UV sphere of the llvmpipe peer: vertex (i, j) at polar angle
@@ -154,6 +221,17 @@ pub fn uv_sphere(rings: u32, segments: u32) -> Mesh {
         indices,
         polygons: None,
     }
+}
+
+/// The angle of triangle `t` at its vertex `v`.
+fn corner_angle(positions: &[Vec3], t: &[u32; 3], v: u32) -> f32 {
+    let k = t.iter().position(|&i| i == v).expect("v is a corner of t");
+    let p = |j: usize| positions[t[(k + j) % 3] as usize];
+    let (a, b) = (
+        (p(1) - p(0)).normalize_or_zero(),
+        (p(2) - p(0)).normalize_or_zero(),
+    );
+    a.dot(b).clamp(-1.0, 1.0).acos()
 }
 
 fn sphere(sp: &Sphere, rings: u32, segments: u32) -> Mesh {
@@ -215,5 +293,27 @@ mod tests {
         assert_eq!(p.normal, -Vec3::Y); // (2x) × z = −2y
         assert_eq!(p.material, 3);
         assert!(rm.normals.iter().all(|&n| n == -Vec3::Y));
+    }
+
+    #[test]
+    fn a_box_keeps_flat_faces_below_its_crease_angle_and_rounds_above() {
+        let cube = Mesh::cuboid(Vec3::ZERO, Vec3::ONE);
+        // 60°: every corner takes its own face's normal; 24 vertices.
+        let sharp = smooth(&cube, 60f32.to_radians().cos());
+        assert_eq!(sharp.positions.len(), 24);
+        for i in 0..sharp.triangle_count() {
+            let n = sharp.face_normal(i);
+            for &v in &sharp.indices[i] {
+                assert!((sharp.normals.as_ref().unwrap()[v as usize] - n).length() < 1e-6);
+            }
+        }
+        // 180°: one normal per corner of the cube, along its diagonal
+        // (each face counts its 90° at the corner, however it is cut).
+        let round = smooth(&cube, -1.0);
+        assert_eq!(round.positions.len(), 8);
+        for (p, n) in round.positions.iter().zip(round.normals.as_ref().unwrap()) {
+            let diagonal = (*p - Vec3::splat(0.5)).normalize();
+            assert!((*n - diagonal).length() < 1e-6, "{p}: {n}");
+        }
     }
 }

@@ -74,6 +74,9 @@ pub struct RenderSettings {
     pub tessellation: [u32; 2],
     /// Radiance where the rasterizer sees no surface.
     pub background: Spectrum,
+    /// Meshes without vertex normals are smoothed across edges whose faces
+    /// meet at less than this angle [degrees] (rasterizer).
+    pub crease_angle: f32,
 }
 
 /// Largest accepted light samples per shaded point.
@@ -98,6 +101,7 @@ impl Default for RenderSettings {
             cull_backfaces: false,
             tessellation: [48, 96],
             background: Spectrum::BLACK,
+            crease_angle: 60.0,
         }
     }
 }

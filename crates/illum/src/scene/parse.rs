@@ -158,6 +158,7 @@ fn render(t: &Table) -> Result<RenderSettings> {
         "cull_backfaces",
         "tessellation",
         "background",
+        "crease_angle",
     ])?;
     let mut s = RenderSettings::default();
     if let Some(f) = t.get("renderer") {
@@ -221,6 +222,12 @@ fn render(t: &Table) -> Result<RenderSettings> {
     }
     if let Some(f) = t.get("background") {
         s.background = f.color(None)?;
+    }
+    if let Some(f) = t.get("crease_angle") {
+        s.crease_angle = f.number_where(
+            |a| (0.0..=180.0).contains(&a),
+            "the crease angle must be in [0, 180] degrees",
+        )?;
     }
     if let Some(f) = t.get("output") {
         let out = f.str()?;
