@@ -1,5 +1,39 @@
 //! Parsers for command-line values shared by the subcommands.
 
+/// `AxB` (or `AXB`): two whole numbers, e.g. an image size 640x480.
+pub fn parse_pair(s: &str) -> Result<(u32, u32), String> {
+    let (a, b) = s
+        .split_once(['x', 'X'])
+        .ok_or("expected AxB, e.g. 640x480")?;
+    let n = |v: &str| {
+        v.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("`{v}` is not a whole number"))
+    };
+    Ok((n(a)?, n(b)?))
+}
+
+/// Names given as a comma-separated list on the command line, each turned
+/// into its value; `None` alone when the list is empty.
+pub fn parse_names<T>(
+    flag: &str,
+    given: &[String],
+    from_name: fn(&str) -> Option<T>,
+    names: &[&str],
+) -> Result<Vec<Option<T>>, String> {
+    if given.is_empty() {
+        return Ok(vec![None]);
+    }
+    given
+        .iter()
+        .map(|g| {
+            from_name(g)
+                .map(Some)
+                .ok_or_else(|| format!("--{flag} {g}: expected one of: {}", names.join(", ")))
+        })
+        .collect()
+}
+
 /// `x,y,z`: three finite numbers.
 pub fn parse_triple(s: &str) -> Result<[f64; 3], String> {
     let v: Vec<f64> = s

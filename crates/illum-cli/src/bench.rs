@@ -36,10 +36,10 @@ pub struct RasterArgs {
     shading: String,
     /// Sphere tessellation as RINGSxSEGMENTS (the peer's --rings, --segments),
     /// e.g. 501x1000 (1,000,000 triangles) or 36x72 (5,040).
-    #[arg(long, value_name = "RxS", value_parser = parse_pair)]
+    #[arg(long, value_name = "RxS", value_parser = crate::args::parse_pair)]
     tessellation: Option<(u32, u32)>,
     /// Image size WIDTHxHEIGHT (default: the scene's).
-    #[arg(long, value_name = "WxH", value_parser = parse_pair)]
+    #[arg(long, value_name = "WxH", value_parser = crate::args::parse_pair)]
     res: Option<(u32, u32)>,
     /// Timed frames; the median is reported.
     #[arg(long, default_value_t = 20)]
@@ -54,18 +54,6 @@ pub struct RasterArgs {
     /// [0, 1] (no gamma), as the peer's --out does.
     #[arg(long, value_name = "FILE.png")]
     out: Option<PathBuf>,
-}
-
-fn parse_pair(s: &str) -> Result<(u32, u32), String> {
-    let (a, b) = s
-        .split_once(['x', 'X'])
-        .ok_or("expected AxB, e.g. 501x1000")?;
-    let n = |v: &str| {
-        v.trim()
-            .parse::<u32>()
-            .map_err(|_| format!("`{v}` is not a whole number"))
-    };
-    Ok((n(a)?, n(b)?))
 }
 
 #[derive(clap::Args)]

@@ -15,6 +15,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Result;
 
 use crate::BadInput;
+use crate::args::parse_names;
 use crate::plot::{base64, save_at, svg_open};
 use illum::brdf::Brdf;
 use illum::raster::{Interpolation, ShadingMode};
@@ -124,48 +125,27 @@ fn figure(w: u32, h: u32, panels: &[(String, Vec<u8>)]) -> String {
 }
 
 fn variants(base: &Scene, args: &Args) -> Result<Vec<Variant>> {
-    let bad = |flag: &str, v: &str, names: &[&str]| {
-        BadInput(format!(
-            "--{flag} {v}: expected one of: {}",
-            names.join(", ")
-        ))
-    };
-    let renderers: Vec<Option<RendererKind>> = if args.renderer.is_empty() {
-        vec![None]
-    } else {
-        args.renderer
-            .iter()
-            .map(|r| {
-                RendererKind::from_name(r)
-                    .map(Some)
-                    .ok_or_else(|| bad("renderer", r, RendererKind::NAMES))
-            })
-            .collect::<Result<_, _>>()?
-    };
-    let shadings: Vec<Option<ShadingMode>> = if args.shading.is_empty() {
-        vec![None]
-    } else {
-        args.shading
-            .iter()
-            .map(|s| {
-                ShadingMode::from_name(s)
-                    .map(Some)
-                    .ok_or_else(|| bad("shading", s, ShadingMode::NAMES))
-            })
-            .collect::<Result<_, _>>()?
-    };
-    let interpolations: Vec<Option<Interpolation>> = if args.interpolation.is_empty() {
-        vec![None]
-    } else {
-        args.interpolation
-            .iter()
-            .map(|i| {
-                Interpolation::from_name(i)
-                    .map(Some)
-                    .ok_or_else(|| bad("interpolation", i, Interpolation::NAMES))
-            })
-            .collect::<Result<_, _>>()?
-    };
+    let renderers = parse_names(
+        "renderer",
+        &args.renderer,
+        RendererKind::from_name,
+        RendererKind::NAMES,
+    )
+    .map_err(BadInput)?;
+    let shadings = parse_names(
+        "shading",
+        &args.shading,
+        ShadingMode::from_name,
+        ShadingMode::NAMES,
+    )
+    .map_err(BadInput)?;
+    let interpolations = parse_names(
+        "interpolation",
+        &args.interpolation,
+        Interpolation::from_name,
+        Interpolation::NAMES,
+    )
+    .map_err(BadInput)?;
     let models: Vec<Option<&str>> = if args.model.is_empty() {
         vec![None]
     } else {

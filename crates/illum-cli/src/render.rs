@@ -63,15 +63,7 @@ pub struct Args {
 }
 
 pub fn parse_resolution(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s
-        .split_once(['x', 'X'])
-        .ok_or("expected WIDTHxHEIGHT, e.g. 640x480")?;
-    let side = |v: &str| {
-        v.trim()
-            .parse::<u32>()
-            .map_err(|_| format!("`{v}` is not a whole number of pixels"))
-    };
-    let (w, h) = (side(w)?, side(h)?);
+    let (w, h) = crate::args::parse_pair(s)?;
     scene::check_resolution(w, h)?;
     Ok((w, h))
 }

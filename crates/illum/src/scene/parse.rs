@@ -162,13 +162,7 @@ fn render(t: &Table) -> Result<RenderSettings> {
     ])?;
     let mut s = RenderSettings::default();
     if let Some(f) = t.get("renderer") {
-        let name = f.str()?;
-        s.renderer = RendererKind::from_name(name).ok_or_else(|| {
-            f.error(format!(
-                "unknown renderer `{name}`; expected one of: {}",
-                RendererKind::NAMES.join(", ")
-            ))
-        })?;
+        s.renderer = named(&f, "renderer", RendererKind::from_name, RendererKind::NAMES)?;
     }
     if let Some(f) = t.get("spp") {
         s.spp = f.integer(1, MAX_SPP as i64)? as u32;
@@ -192,22 +186,15 @@ fn render(t: &Table) -> Result<RenderSettings> {
         s.mis = f.bool()?;
     }
     if let Some(f) = t.get("shading") {
-        let name = f.str()?;
-        s.shading = ShadingMode::from_name(name).ok_or_else(|| {
-            f.error(format!(
-                "unknown shading `{name}`; expected one of: {}",
-                ShadingMode::NAMES.join(", ")
-            ))
-        })?;
+        s.shading = named(&f, "shading", ShadingMode::from_name, ShadingMode::NAMES)?;
     }
     if let Some(f) = t.get("interpolation") {
-        let name = f.str()?;
-        s.interpolation = Interpolation::from_name(name).ok_or_else(|| {
-            f.error(format!(
-                "unknown interpolation `{name}`; expected one of: {}",
-                Interpolation::NAMES.join(", ")
-            ))
-        })?;
+        s.interpolation = named(
+            &f,
+            "interpolation",
+            Interpolation::from_name,
+            Interpolation::NAMES,
+        )?;
     }
     if let Some(f) = t.get("cull_backfaces") {
         s.cull_backfaces = f.bool()?;
@@ -237,6 +224,17 @@ fn render(t: &Table) -> Result<RenderSettings> {
         s.output = Some(PathBuf::from(out));
     }
     Ok(s)
+}
+
+/// A string field naming one of `names`.
+fn named<T>(f: &Field, what: &str, from_name: fn(&str) -> Option<T>, names: &[&str]) -> Result<T> {
+    let name = f.str()?;
+    from_name(name).ok_or_else(|| {
+        f.error(format!(
+            "unknown {what} `{name}`; expected one of: {}",
+            names.join(", ")
+        ))
+    })
 }
 
 enum Light {
