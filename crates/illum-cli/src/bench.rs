@@ -147,6 +147,7 @@ fn bench_raster(args: RasterArgs) -> Result<()> {
         spp: scene.settings.spp,
         background: scene.settings.background,
         clamp_vertex_colours: true,
+        shadow_map_size: 0,
     };
     let mut r = Rasterizer::new(&scene, settings, rings, segments);
     let (w, h) = (scene.camera.width, scene.camera.height);

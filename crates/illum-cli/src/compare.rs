@@ -4,7 +4,7 @@
 //! across lighting models (`--model`) and renderers (`--renderer`).
 //!
 //! The variants are every combination of the lists given (also
-//! `--interpolation perspective,screen`). `--model NAME`
+//! `--interpolation perspective,screen`, `--shadows off,on`). `--model NAME`
 //! replaces every material's lighting model by NAME with the material's own
 //! colour (its ambient reflectance r_a) as the diffuse colour and these
 //! defaults: Phong and Blinn–Phong (course form) r_s = 0.5, m = 40;
@@ -41,6 +41,10 @@ pub struct Args {
     /// (implies --renderer raster unless given).
     #[arg(long, value_delimiter = ',', value_name = "LIST")]
     interpolation: Vec<String>,
+    /// The rasterizer's shadow maps, comma-separated: off, on (implies
+    /// --renderer raster unless given).
+    #[arg(long, value_delimiter = ',', value_name = "LIST")]
+    shadows: Vec<String>,
     /// Output: .png (one pixel per rendered pixel) or .svg.
     #[arg(short, long, value_name = "OUT")]
     output: PathBuf,
@@ -146,6 +150,17 @@ fn variants(base: &Scene, args: &Args) -> Result<Vec<Variant>> {
         Interpolation::NAMES,
     )
     .map_err(BadInput)?;
+    let shadows = parse_names(
+        "shadows",
+        &args.shadows,
+        |s| match s {
+            "off" => Some(false),
+            "on" => Some(true),
+            _ => None,
+        },
+        &["off", "on"],
+    )
+    .map_err(BadInput)?;
     let models: Vec<Option<&str>> = if args.model.is_empty() {
         vec![None]
     } else {
@@ -155,6 +170,7 @@ fn variants(base: &Scene, args: &Args) -> Result<Vec<Variant>> {
         && args.shading.is_empty()
         && args.model.is_empty()
         && args.interpolation.is_empty()
+        && args.shadows.is_empty()
     {
         return Ok(Vec::new());
     }
@@ -163,11 +179,13 @@ fn variants(base: &Scene, args: &Args) -> Result<Vec<Variant>> {
     for r in &renderers {
         for s in &shadings {
             for i in &interpolations {
-                combinations.push((r, s, i));
+                for sh in &shadows {
+                    combinations.push((r, s, i, sh));
+                }
             }
         }
     }
-    for (r, s, i) in combinations {
+    for (r, s, i, sh) in combinations {
         {
             for m in &models {
                 let mut scene = base.clone();
@@ -175,8 +193,12 @@ fn variants(base: &Scene, args: &Args) -> Result<Vec<Variant>> {
                 if let Some(r) = r {
                     scene.settings.renderer = *r;
                     label.push(RendererKind::NAMES[*r as usize].to_string());
-                } else if s.is_some() || i.is_some() {
+                } else if s.is_some() || i.is_some() || sh.is_some() {
                     scene.settings.renderer = RendererKind::Raster;
+                }
+                if let Some(sh) = sh {
+                    scene.settings.shadows = *sh;
+                    label.push(if *sh { "shadow maps" } else { "no shadows" }.to_string());
                 }
                 if let Some(s) = s {
                     scene.settings.shading = *s;

@@ -14,6 +14,7 @@ use glam::{Vec2, Vec3};
 use crate::brdf::{Brdf, Model};
 use crate::geometry::{Frame, Ray, offset_ray_origin};
 use crate::light::{AmbientLight, EnvironmentLight, Light, LightSample, Reached, Source};
+use crate::raster::ShadowMap;
 use crate::sampling::PixelSampler;
 use crate::scene::{Interaction, Material, Scene};
 use crate::spectrum::Spectrum;
@@ -26,17 +27,20 @@ pub struct Shading<'a> {
     pub materials: &'a [Material],
     pub lights: &'a [Source],
     pub ambient: &'a AmbientLight,
-    pub occlusion: Occlusion,
+    pub occlusion: Occlusion<'a>,
 }
 
 /// How the visibility term V is found.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Occlusion {
+#[derive(Clone, Copy, Debug)]
+pub enum Occlusion<'a> {
     /// By shadow rays through the scene's BVH (and BRDF samples traced for MIS).
     Traced,
     /// Not at all: V = 1 (the rasterizer without shadow maps; lights are
     /// then sampled only, without MIS).
     Ignored,
+    /// By each light's shadow map, where it has one (the rasterizer with
+    /// `shadows = true`); V = 1 for the others.
+    Mapped(&'a [Option<ShadowMap>]),
 }
 
 impl<'a> Shading<'a> {
@@ -99,21 +103,27 @@ pub fn local_illumination(
     let surface = Surface::new(shading, it, wo);
     let model = surface.model;
     let n = scene.settings.light_samples;
-    let traced = shading.occlusion == Occlusion::Traced;
+    let traced = matches!(shading.occlusion, Occlusion::Traced);
     let mis = traced && scene.settings.mis && !model.is_delta();
     let mut l = shading.ambient.reflected(model.ambient_reflectance());
     let mut any_area = false;
-    for light in shading.lights {
+    // V for the sample `ls` of light i.
+    let visibility = |i: usize, ls: &LightSample, rays: &mut RayCount| match shading.occlusion {
+        Occlusion::Traced => visible(scene, it, surface.ng, ls.wi, ls.distance, rays),
+        Occlusion::Ignored => true,
+        Occlusion::Mapped(maps) => maps[i].as_ref().is_none_or(|m| m.visible(it.p, surface.ng)),
+    };
+    for (i, light) in shading.lights.iter().enumerate() {
         if light.is_delta() {
             // One direction, no random numbers needed.
             if let Some(ls) = light.sample_li(it.p, Vec2::ZERO) {
-                l += light_term(scene, &surface, &ls, 1, false, traced, rays);
+                l += light_term(&surface, &ls, 1, false, || visibility(i, &ls, rays));
             }
         } else {
             any_area = true;
             for u in sampler.stratified_2d(n) {
                 if let Some(ls) = light.sample_li(it.p, u) {
-                    l += light_term(scene, &surface, &ls, n, mis, traced, rays);
+                    l += light_term(&surface, &ls, n, mis, || visibility(i, &ls, rays));
                 }
             }
         }
@@ -163,17 +173,15 @@ impl<'a> Surface<'a> {
 }
 
 /// One light sample's term f_r · value · cos θ / (pdf · count), weighted
-/// against BRDF sampling if `weighted`, if the light is visible (always, if
-/// not `traced`).
+/// against BRDF sampling if `weighted`, if the light is `visible` (asked
+/// last, since it may trace a ray).
 #[inline(always)]
 fn light_term(
-    scene: &Scene,
     surface: &Surface,
     ls: &LightSample,
     count: u32,
     weighted: bool,
-    traced: bool,
-    rays: &mut RayCount,
+    visible: impl FnOnce() -> bool,
 ) -> Spectrum {
     let cos = surface.ns.dot(ls.wi);
     if cos <= 0.0 || surface.ng.dot(ls.wi) <= 0.0 || ls.value.is_black() {
@@ -189,7 +197,7 @@ fn light_term(
     } else {
         1.0
     };
-    if traced && !visible(scene, surface.it, surface.ng, ls.wi, ls.distance, rays) {
+    if !visible() {
         return Spectrum::BLACK;
     }
     f * ls.value * (cos * w / (ls.pdf * count as f32))

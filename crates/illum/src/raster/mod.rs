@@ -20,7 +20,10 @@
 
 pub mod mesh;
 pub mod setup;
+mod shadow;
 mod tile;
+
+pub use shadow::ShadowMap;
 
 use std::time::Instant;
 
@@ -97,6 +100,9 @@ pub struct RasterSettings {
     /// Clamp Gouraud's vertex colours to [0, 1] before interpolation (as an
     /// 8-bit vertex colour would be; the llvmpipe peer's shader does it).
     pub clamp_vertex_colours: bool,
+    /// Shadows of point, spot and directional lights by shadow maps of
+    /// this many texels a side; 0: no shadows.
+    pub shadow_map_size: u32,
 }
 
 /// Tile side in pixels.
@@ -114,6 +120,8 @@ pub struct Rasterizer<'a> {
     samples: Vec<(i64, i64)>,
     /// The material of each vertex (for Gouraud's vertex lighting).
     vertex_material: Vec<u32>,
+    /// Each light's shadow map, if shadows are on and the light has one.
+    maps: Vec<Option<ShadowMap>>,
     // Buffers kept from frame to frame.
     clip: Vec<Vec4>,
     vertices: Vec<ScreenVertex>,
@@ -183,12 +191,24 @@ impl<'a> Rasterizer<'a> {
                     mesh.polygons[mesh.triangle_polygon[t] as usize].material;
             }
         }
+        let maps = if settings.shadow_map_size > 0 {
+            let centre = b.centroid();
+            let radius = 0.5 * b.extent().length();
+            scene
+                .lights
+                .par_iter()
+                .map(|l| ShadowMap::new(l, &mesh, centre, radius, settings.shadow_map_size))
+                .collect()
+        } else {
+            Vec::new()
+        };
         Self {
             scene,
             shading: Shading {
                 occlusion: Occlusion::Ignored,
                 ..Shading::of(scene)
             },
+            maps,
             mesh,
             settings,
             projection: Projection::new(&scene.camera, 1e-5 * size),
@@ -217,9 +237,17 @@ impl<'a> Rasterizer<'a> {
         // The same light sample points for every shaded point: area lights
         // act as fixed stratified point lights, without noise.
         let mut sampler = PixelSampler::new(self.scene.settings.seed, 0, 0, 1);
+        let shading = if self.maps.is_empty() {
+            self.shading
+        } else {
+            Shading {
+                occlusion: Occlusion::Mapped(&self.maps),
+                ..self.shading
+            }
+        };
         let mut l = local_illumination(
             self.scene,
-            &self.shading,
+            &shading,
             &it,
             wo,
             &mut sampler,
@@ -458,6 +486,7 @@ pub fn render(scene: &Scene) -> (Film, RenderStats) {
         spp: s.spp,
         background: s.background,
         clamp_vertex_colours: false,
+        shadow_map_size: if s.shadows { s.shadow_map_size } else { 0 },
     };
     let mut r = Rasterizer::new(scene, settings, s.tessellation[0], s.tessellation[1]);
     let (w, h) = (scene.camera.width, scene.camera.height);

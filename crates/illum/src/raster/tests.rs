@@ -214,6 +214,7 @@ fn render(text: &str, shading: ShadingMode) -> Vec<Rgb> {
         spp: 1,
         background: Rgb::BLACK,
         clamp_vertex_colours: false,
+        shadow_map_size: 0,
     };
     let mut r = Rasterizer::new(
         &s,
@@ -332,4 +333,46 @@ fn render_film(s: &Scene) -> Vec<u32> {
         .iter()
         .flat_map(|p| p.to_array().map(f32::to_bits))
         .collect()
+}
+
+#[test]
+fn shadow_maps_put_the_shadows_where_the_ray_tracer_does() {
+    // A sphere above a floor under each kind of delta light in turn: the
+    // rasterizer's shadowed floor pixels are the direct renderer's (up to a
+    // thin rim at the shadows' edges), and inside the shadow only the
+    // ambient term remains, exactly.
+    for light in [
+        "type = \"directional\"\ndirection = [0.4, -1, -0.3]\nirradiance = 2",
+        "type = \"point\"\nposition = [-1, 3, 1]\nintensity = 20",
+        "type = \"spot\"\nposition = [1, 3, 1]\nlook_at = [0, 0, 0]\nintensity = 20\ninner_angle = 35\nouter_angle = 40",
+    ] {
+        let text = format!(
+            "[camera]\neye = [0, 3, 3]\nlook_at = [0, 0, 0]\nresolution = [64, 64]\n\
+             [render]\nspp = 1\nshadows = true\ntessellation = [32, 64]\n\
+             [[material]]\nname = \"m\"\nmodel = \"lambert\"\nreflectance = 0.5\n\
+             [[light]]\n{light}\n[[light]]\ntype = \"ambient\"\nintensity = 0.1\n\
+             [[shape]]\ntype = \"quad\"\ncorner = [-4, 0, 4]\nu = [8, 0, 0]\nv = [0, 0, -8]\nmaterial = \"m\"\n\
+             [[shape]]\ntype = \"sphere\"\ncenter = [0, 0.8, 0]\nradius = 0.5\nmaterial = \"m\"\n"
+        );
+        let mut s = scene(&text);
+        s.settings.renderer = crate::scene::RendererKind::Raster;
+        let (raster, _) = super::render(&s);
+        s.settings.renderer = crate::scene::RendererKind::Direct;
+        let (direct, _) = crate::render::render(&s, &|_, _| {});
+        let ambient = 0.5 * 0.1;
+        let shadowed = |l: f32| (l - ambient).abs() < 1e-6;
+        let (mut both, mut differ) = (0, 0);
+        for (a, b) in raster.pixels().iter().zip(direct.pixels()) {
+            match (shadowed(a.r), shadowed(b.r)) {
+                (true, true) => both += 1,
+                (false, false) => {}
+                _ => differ += 1,
+            }
+        }
+        assert!(both > 20, "{light}: a shadow of {both} pixels");
+        assert!(
+            differ * 5 < both,
+            "{light}: {differ} pixels differ, {both} agree"
+        );
+    }
 }

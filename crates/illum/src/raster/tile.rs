@@ -52,6 +52,14 @@ impl TileRaster {
         self.triangle[..n].fill(NONE);
     }
 
+    /// The depth (1/w, 0 where nothing was drawn) of every sample.
+    pub fn depths(self) -> Vec<f32> {
+        let n = (self.width * self.height) as usize * self.spp;
+        let mut d = self.depth;
+        d.truncate(n);
+        d
+    }
+
     /// The fragment of sample `s` of the tile (samples of a pixel are
     /// consecutive, pixels row by row), if any.
     #[inline]

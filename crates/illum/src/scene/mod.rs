@@ -77,6 +77,10 @@ pub struct RenderSettings {
     /// Meshes without vertex normals are smoothed across edges whose faces
     /// meet at less than this angle [degrees] (rasterizer).
     pub crease_angle: f32,
+    /// The rasterizer's shadows of delta lights by shadow mapping.
+    pub shadows: bool,
+    /// Texels per side of each shadow map.
+    pub shadow_map_size: u32,
 }
 
 /// Largest accepted light samples per shaded point.
@@ -102,6 +106,8 @@ impl Default for RenderSettings {
             tessellation: [48, 96],
             background: Spectrum::BLACK,
             crease_angle: 60.0,
+            shadows: false,
+            shadow_map_size: 1024,
         }
     }
 }

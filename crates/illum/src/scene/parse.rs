@@ -159,6 +159,8 @@ fn render(t: &Table) -> Result<RenderSettings> {
         "tessellation",
         "background",
         "crease_angle",
+        "shadows",
+        "shadow_map_size",
     ])?;
     let mut s = RenderSettings::default();
     if let Some(f) = t.get("renderer") {
@@ -209,6 +211,12 @@ fn render(t: &Table) -> Result<RenderSettings> {
     }
     if let Some(f) = t.get("background") {
         s.background = f.color(None)?;
+    }
+    if let Some(f) = t.get("shadows") {
+        s.shadows = f.bool()?;
+    }
+    if let Some(f) = t.get("shadow_map_size") {
+        s.shadow_map_size = f.integer(16, 8192)? as u32;
     }
     if let Some(f) = t.get("crease_angle") {
         s.crease_angle = f.number_where(
