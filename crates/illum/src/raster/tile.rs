@@ -101,13 +101,24 @@ impl TileRaster {
             )
         };
         let e = [edge(0), edge(1), edge(2)];
-        // The pixels whose squares meet the box, within the tile.
+        // The pixels with a sample position inside the box, within the tile:
+        // pixel p samples at p·256 + o for the offsets o of `samples`.
         let min = |v: &[i64; 3]| *v.iter().min().unwrap();
         let max = |v: &[i64; 3]| *v.iter().max().unwrap();
-        let px0 = (min(&x).div_euclid(SUBPIXEL) - x0).max(0);
-        let px1 = (max(&x).div_euclid(SUBPIXEL) - x0).min(self.width as i64 - 1);
-        let py0 = (min(&y).div_euclid(SUBPIXEL) - y0).max(0);
-        let py1 = (max(&y).div_euclid(SUBPIXEL) - y0).min(self.height as i64 - 1);
+        let (ox_min, ox_max) = (
+            samples.iter().map(|s| s.0).min().unwrap(),
+            samples.iter().map(|s| s.0).max().unwrap(),
+        );
+        let (oy_min, oy_max) = (
+            samples.iter().map(|s| s.1).min().unwrap(),
+            samples.iter().map(|s| s.1).max().unwrap(),
+        );
+        let first = |lo: i64, o: i64| (lo - o + SUBPIXEL - 1).div_euclid(SUBPIXEL);
+        let last = |hi: i64, o: i64| (hi - o).div_euclid(SUBPIXEL);
+        let px0 = (first(min(&x), ox_max) - x0).max(0);
+        let px1 = (last(max(&x), ox_min) - x0).min(self.width as i64 - 1);
+        let py0 = (first(min(&y), oy_max) - y0).max(0);
+        let py1 = (last(max(&y), oy_min) - y0).min(self.height as i64 - 1);
         if px0 > px1 || py0 > py1 {
             return;
         }
