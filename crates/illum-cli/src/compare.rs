@@ -4,7 +4,8 @@
 //! across lighting models (`--model`) and renderers (`--renderer`).
 //!
 //! The variants are every combination of the lists given (also
-//! `--interpolation perspective,screen`, `--shadows off,on`). `--model NAME`
+//! `--interpolation perspective,screen`, `--shadows off,on`,
+//! `--max-depth 1,2,3,8`). `--model NAME`
 //! replaces every material's lighting model by NAME with the material's own
 //! colour (its ambient reflectance r_a) as the diffuse colour and these
 //! defaults: Phong and Blinn–Phong (course form) r_s = 0.5, m = 40;
@@ -41,6 +42,10 @@ pub struct Args {
     /// (implies --renderer raster unless given).
     #[arg(long, value_delimiter = ',', value_name = "LIST")]
     interpolation: Vec<String>,
+    /// Longest paths in segments, comma-separated, e.g. 1,2,3,8 (the path
+    /// tracer's bounces).
+    #[arg(long, value_delimiter = ',', value_name = "LIST")]
+    max_depth: Vec<String>,
     /// The rasterizer's shadow maps, comma-separated: off, on (implies
     /// --renderer raster unless given).
     #[arg(long, value_delimiter = ',', value_name = "LIST")]
@@ -161,6 +166,13 @@ fn variants(base: &Scene, args: &Args) -> Result<Vec<Variant>> {
         &["off", "on"],
     )
     .map_err(BadInput)?;
+    let depths = parse_names(
+        "max-depth",
+        &args.max_depth,
+        |s| s.parse::<u32>().ok().filter(|d| (1..=1024).contains(d)),
+        &["1..=1024"],
+    )
+    .map_err(BadInput)?;
     let models: Vec<Option<&str>> = if args.model.is_empty() {
         vec![None]
     } else {
@@ -171,6 +183,7 @@ fn variants(base: &Scene, args: &Args) -> Result<Vec<Variant>> {
         && args.model.is_empty()
         && args.interpolation.is_empty()
         && args.shadows.is_empty()
+        && args.max_depth.is_empty()
     {
         return Ok(Vec::new());
     }
@@ -180,12 +193,14 @@ fn variants(base: &Scene, args: &Args) -> Result<Vec<Variant>> {
         for s in &shadings {
             for i in &interpolations {
                 for sh in &shadows {
-                    combinations.push((r, s, i, sh));
+                    for d in &depths {
+                        combinations.push((r, s, i, sh, d));
+                    }
                 }
             }
         }
     }
-    for (r, s, i, sh) in combinations {
+    for (r, s, i, sh, d) in combinations {
         {
             for m in &models {
                 let mut scene = base.clone();
@@ -195,6 +210,10 @@ fn variants(base: &Scene, args: &Args) -> Result<Vec<Variant>> {
                     label.push(RendererKind::NAMES[*r as usize].to_string());
                 } else if s.is_some() || i.is_some() || sh.is_some() {
                     scene.settings.renderer = RendererKind::Raster;
+                }
+                if let Some(d) = d {
+                    scene.settings.max_depth = *d;
+                    label.push(format!("max_depth {d}"));
                 }
                 if let Some(sh) = sh {
                     scene.settings.shadows = *sh;

@@ -141,6 +141,11 @@ fn render(args: &Args) -> Result<()> {
         None => scene::default_scene()?,
     };
     apply_overrides(&mut scene, args)?;
+    if scene.settings.renderer == RendererKind::Path && !scene.ambient.intensity.is_black() {
+        eprintln!(
+            "warning: the path tracer ignores the ambient light: it computes the interreflection the ambient term stands in for"
+        );
+    }
     let out = output_path(args, &scene);
     let (w, h) = (scene.camera.width, scene.camera.height);
 
@@ -176,7 +181,9 @@ fn render(args: &Args) -> Result<()> {
         .map_or("built-in default scene".into(), |p| p.display().to_string());
     let speed = match scene.settings.renderer {
         RendererKind::Raster => format!("raster, {} shading", scene.settings.shading.name()),
-        RendererKind::Direct => format!("{:.2} Mrays/s", stats.rays_per_second() / 1e6),
+        RendererKind::Direct | RendererKind::Path => {
+            format!("{:.2} Mrays/s", stats.rays_per_second() / 1e6)
+        }
     };
     let mut summary = format!(
         "rendered {scene_name}: {w}x{h}, {} spp{}, {:.3} s, {speed} -> {}",

@@ -90,6 +90,7 @@ fn radiance(
 ) -> crate::spectrum::Spectrum {
     match scene.settings.renderer {
         RendererKind::Direct => direct::radiance(scene, shading, ray, sampler, rays),
+        RendererKind::Path => crate::trace::path::radiance(scene, shading, ray, sampler, rays),
         RendererKind::Raster => unreachable!("the rasterizer does not trace camera rays"),
     }
 }

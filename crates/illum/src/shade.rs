@@ -101,11 +101,35 @@ pub fn local_illumination(
     rays: &mut RayCount,
 ) -> Spectrum {
     let surface = Surface::new(shading, it, wo);
-    let model = surface.model;
-    let n = scene.settings.light_samples;
     let traced = matches!(shading.occlusion, Occlusion::Traced);
-    let mis = traced && scene.settings.mis && !model.is_delta();
-    let mut l = shading.ambient.reflected(model.ambient_reflectance());
+    let mis = traced && scene.settings.mis && !surface.model.is_delta();
+    let ambient = shading
+        .ambient
+        .reflected(surface.model.ambient_reflectance());
+    let n = scene.settings.light_samples;
+    let (direct, any_area) = direct_lighting(scene, shading, &surface, n, mis, sampler, rays);
+    let mut l = ambient + direct;
+    if mis && any_area {
+        l += brdf_sampled_emission(scene, shading, &surface, sampler, rays);
+    }
+    l
+}
+
+/// Σ_lights f_r · E cos θ · V over the delta lights (one sample each) and,
+/// over the area and environment lights, `n` stratified samples of
+/// f_r · L cos θ · V / p, weighted by the power heuristic against BRDF
+/// sampling if `mis`; and whether there was any light with extent.
+pub fn direct_lighting(
+    scene: &Scene,
+    shading: &Shading,
+    surface: &Surface,
+    n: u32,
+    mis: bool,
+    sampler: &mut PixelSampler,
+    rays: &mut RayCount,
+) -> (Spectrum, bool) {
+    let it = surface.it;
+    let mut l = Spectrum::BLACK;
     let mut any_area = false;
     // V for the sample `ls` of light i.
     let visibility = |i: usize, ls: &LightSample, rays: &mut RayCount| match shading.occlusion {
@@ -117,21 +141,18 @@ pub fn local_illumination(
         if light.is_delta() {
             // One direction, no random numbers needed.
             if let Some(ls) = light.sample_li(it.p, Vec2::ZERO) {
-                l += light_term(&surface, &ls, 1, false, || visibility(i, &ls, rays));
+                l += light_term(surface, &ls, 1, false, || visibility(i, &ls, rays));
             }
         } else {
             any_area = true;
             for u in sampler.stratified_2d(n) {
                 if let Some(ls) = light.sample_li(it.p, u) {
-                    l += light_term(&surface, &ls, n, mis, || visibility(i, &ls, rays));
+                    l += light_term(surface, &ls, n, mis, || visibility(i, &ls, rays));
                 }
             }
         }
     }
-    if mis && any_area {
-        l += brdf_sampled_emission(scene, shading, &surface, sampler, rays);
-    }
-    l
+    (l, any_area)
 }
 
 /// A shaded point as the local model sees it.

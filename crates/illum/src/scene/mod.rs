@@ -31,15 +31,18 @@ pub enum RendererKind {
     Direct,
     /// The software rasterizer: flat, Gouraud or Phong shading (`raster`).
     Raster,
+    /// Global illumination by path tracing (`trace::path`).
+    Path,
 }
 
 impl RendererKind {
-    pub const NAMES: &[&str] = &["direct", "raster"];
+    pub const NAMES: &[&str] = &["direct", "raster", "path"];
 
     pub fn from_name(name: &str) -> Option<Self> {
         match name {
             "direct" => Some(Self::Direct),
             "raster" => Some(Self::Raster),
+            "path" => Some(Self::Path),
             _ => None,
         }
     }
@@ -54,6 +57,8 @@ pub struct RenderSettings {
     pub seed: u64,
     /// Longest path, in segments (1 = emitters seen directly, 2 = direct light).
     pub max_depth: u32,
+    /// The path tracer's Russian roulette starts at this many segments.
+    pub rr_depth: u32,
     /// Where to write the image, relative to the working directory.
     pub output: Option<std::path::PathBuf>,
     /// Render at sampled wavelengths instead of in RGB (`crate::spectral`).
@@ -96,6 +101,7 @@ impl Default for RenderSettings {
             spp: 16,
             seed: 0,
             max_depth: 8,
+            rr_depth: 5,
             output: None,
             spectral: false,
             light_samples: 1,

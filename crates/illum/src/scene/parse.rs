@@ -149,6 +149,7 @@ fn render(t: &Table) -> Result<RenderSettings> {
         "spp",
         "seed",
         "max_depth",
+        "rr_depth",
         "output",
         "spectral",
         "light_samples",
@@ -174,6 +175,9 @@ fn render(t: &Table) -> Result<RenderSettings> {
     }
     if let Some(f) = t.get("max_depth") {
         s.max_depth = f.integer(1, 1024)? as u32;
+    }
+    if let Some(f) = t.get("rr_depth") {
+        s.rr_depth = f.integer(1, 1024)? as u32;
     }
     if let Some(f) = t.get("spectral") {
         s.spectral = f.bool()?;

@@ -1,0 +1,172 @@
+//! The path tracer against closed forms of the rendering equation.
+
+use glam::Vec3;
+
+use crate::brdf::{Lambert, Model};
+use crate::geometry::{Mesh, Ray};
+use crate::light::{AmbientLight, EnvironmentLight, Source};
+use crate::raster::uv_sphere;
+use crate::sampling::PixelSampler;
+use crate::scene::{Camera, Geometry, Material, Object, RenderSettings, RendererKind, Scene};
+use crate::shade::{RayCount, Shading};
+use crate::spectrum::Spectrum;
+use crate::test_support::{Rng, scene};
+
+/// Mean and standard error of the red radiance of `n` path samples along
+/// directions from `eye` drawn by `direction`.
+fn estimate(s: &Scene, eye: Vec3, n: u32, direction: impl Fn(&mut Rng) -> Vec3) -> (f64, f64) {
+    let mut rng = Rng::new(11);
+    let (mut sum, mut sum2) = (0.0f64, 0.0f64);
+    for i in 0..n {
+        let ray = Ray::new(eye, direction(&mut rng));
+        let mut sampler = PixelSampler::new(3, i as u64, 0, 1);
+        let l = super::path::radiance(
+            s,
+            &Shading::of(s),
+            &ray,
+            &mut sampler,
+            &mut RayCount::default(),
+        )
+        .r as f64;
+        sum += l;
+        sum2 += l * l;
+    }
+    let mean = sum / n as f64;
+    (
+        mean,
+        ((sum2 / n as f64 - mean * mean).max(0.0) / n as f64).sqrt(),
+    )
+}
+
+fn settings(max_depth: u32, rr_depth: u32) -> RenderSettings {
+    RenderSettings {
+        renderer: RendererKind::Path,
+        max_depth,
+        rr_depth,
+        ..RenderSettings::default()
+    }
+}
+
+/// Inside a closed sphere (normals inwards) of Lambert albedo ρ emitting L_e.
+fn furnace(rho: f32, max_depth: u32, rr_depth: u32) -> Scene {
+    let mut m = uv_sphere(12, 24);
+    for t in &mut m.indices {
+        t.swap(1, 2);
+    }
+    let mesh = Mesh { normals: None, ..m };
+    let camera = Camera::new(Vec3::ZERO, Vec3::Z, Vec3::Y, 60.0, 4, 4).unwrap();
+    let material = Material {
+        name: "wall".into(),
+        model: Model::Lambert(Lambert {
+            reflectance: Spectrum::gray(rho),
+        }),
+        emission: Spectrum::gray(1.0),
+    };
+    Scene::new(
+        camera,
+        settings(max_depth, rr_depth),
+        vec![material],
+        Vec::new(),
+        AmbientLight::default(),
+        vec![Object {
+            geometry: Geometry::Mesh(mesh),
+            material: 0,
+        }],
+    )
+}
+
+fn assert_within(got: (f64, f64), want: f64, what: &str) {
+    assert!(
+        (got.0 - want).abs() < 4.0 * got.1 + 1e-5 * want,
+        "{what}: {} ± {} vs {want}",
+        got.0,
+        got.1
+    );
+}
+
+#[test]
+fn a_furnace_converges_to_the_geometric_series() {
+    // L = L_e (1 + ρ + … + ρ^(k−1)) for max_depth k; L_e / (1 − ρ) unbounded,
+    // with Russian roulette from the first bounce or from the 40th.
+    let rho = 0.6f32;
+    let uniform = |r: &mut Rng| r.unit_vector();
+    for k in [1u32, 2, 3, 5] {
+        let want: f64 = (0..k).map(|i| (rho as f64).powi(i as i32)).sum();
+        let got = estimate(&furnace(rho, k, 1000), Vec3::ZERO, 4000, uniform);
+        assert_within(got, want, &format!("max_depth {k}"));
+    }
+    let want = 1.0 / (1.0 - rho as f64);
+    for rr in [1, 40] {
+        let got = estimate(&furnace(rho, 1024, rr), Vec3::ZERO, 20_000, uniform);
+        assert_within(got, want, &format!("unbounded, rr_depth {rr}"));
+    }
+}
+
+#[test]
+fn a_white_lambert_sphere_vanishes_in_a_white_furnace() {
+    // Albedo 1 under a uniform environment of radiance 1: every ray sees 1.
+    let text = "[camera]\neye = [0, 0, 4]\nlook_at = [0, 0, 0]\n[render]\nrenderer = \"path\"\nmax_depth = 16\n\
+        [[material]]\nname = \"white\"\nmodel = \"lambert\"\nreflectance = 1\n\
+        [[light]]\ntype = \"environment\"\nradiance = 1\n\
+        [[shape]]\ntype = \"sphere\"\ncenter = [0, 0, 0]\nradius = 1\nmaterial = \"white\"\n";
+    let s = scene(text);
+    assert!(matches!(
+        s.lights[0],
+        Source::Environment(EnvironmentLight { .. })
+    ));
+    let eye = Vec3::new(0.0, 0.0, 4.0);
+    // Rays at the sphere, at random points of its visible disk.
+    let got = estimate(&s, eye, 4000, |r| {
+        let target = 0.95 * Vec3::new(r.range(-0.7, 0.7), r.range(-0.7, 0.7), 0.0);
+        (target - eye).normalize()
+    });
+    assert_within(got, 1.0, "white furnace");
+    assert!(got.1 < 0.05, "MIS keeps the noise low: ± {}", got.1);
+}
+
+#[test]
+fn with_two_segments_the_path_tracer_is_the_direct_renderer() {
+    // Direct light from an area light and a point light on a rough copper
+    // floor and a Lambert sphere; no ambient term.
+    let text = "[camera]\neye = [0, 2, 4]\nlook_at = [0, 0, 0]\n[render]\nmax_depth = 2\n\
+        [[material]]\nname = \"cu\"\nmodel = \"cook-torrance\"\nconductor = \"Cu\"\nroughness = 0.3\n\
+        [[material]]\nname = \"white\"\nmodel = \"lambert\"\nreflectance = 0.7\n\
+        [[material]]\nname = \"lamp\"\nmodel = \"lambert\"\nreflectance = 0\nemission = 5\n\
+        [[light]]\ntype = \"point\"\nposition = [1, 2, 1]\nintensity = 3\n\
+        [[shape]]\ntype = \"quad\"\ncorner = [-5, 0, 5]\nu = [10, 0, 0]\nv = [0, 0, -10]\nmaterial = \"cu\"\n\
+        [[shape]]\ntype = \"sphere\"\ncenter = [0.5, 0.5, 0]\nradius = 0.5\nmaterial = \"white\"\n\
+        [[shape]]\ntype = \"quad\"\ncorner = [-2, 1.5, -1]\nu = [1, 0, 0]\nv = [0, 0, 1]\nmaterial = \"lamp\"\n";
+    let mut s = scene(text);
+    let eye = Vec3::new(0.0, 2.0, 4.0);
+    let targets = [Vec3::new(-0.8, 0.0, -0.2), Vec3::new(0.3, 0.6, 0.3)];
+    for target in targets {
+        let dir = (target - eye).normalize();
+        s.settings.renderer = RendererKind::Path;
+        let path = estimate(&s, eye, 20_000, |_| dir);
+        let direct = {
+            let (mut sum, mut sum2) = (0.0f64, 0.0f64);
+            let n = 20_000;
+            for i in 0..n {
+                let mut sampler = PixelSampler::new(9, i as u64, 0, 1);
+                let l = super::direct::radiance(
+                    &s,
+                    &Shading::of(&s),
+                    &Ray::new(eye, dir),
+                    &mut sampler,
+                    &mut RayCount::default(),
+                )
+                .r as f64;
+                sum += l;
+                sum2 += l * l;
+            }
+            let mean = sum / n as f64;
+            (mean, ((sum2 / n as f64 - mean * mean) / n as f64).sqrt())
+        };
+        let sigma = (path.1 * path.1 + direct.1 * direct.1).sqrt();
+        assert!(
+            (path.0 - direct.0).abs() < 4.0 * sigma,
+            "{target}: path {path:?} vs direct {direct:?}"
+        );
+        assert!(path.0 > 0.01);
+    }
+}
