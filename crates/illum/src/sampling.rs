@@ -137,9 +137,17 @@ impl PixelSampler {
     /// `n` stratified points in [0, 1)², multi-jittered with a fresh
     /// pattern on each call: the n samples of one light at one point.
     pub fn stratified_2d(&mut self, n: u32) -> impl Iterator<Item = Vec2> + use<> {
-        let pattern = hash4(self.pixel, self.sample as u64, self.dimension, self.seed) as u32;
+        let h = hash4(self.pixel, self.sample as u64, self.dimension, self.seed);
         self.dimension += 1;
-        (0..n).map(move |k| multi_jitter(k, n, pattern))
+        (0..n).map(move |k| {
+            if n == 1 {
+                // One point: two independent numbers from the hash's bits.
+                let unit = |bits: u64| (bits & 0xFF_FFFF) as f32 * (1.0 / (1u64 << 24) as f32);
+                Vec2::new(unit(h >> 40), unit(h >> 16))
+            } else {
+                multi_jitter(k, n, h as u32)
+            }
+        })
     }
 }
 
