@@ -390,6 +390,7 @@ fn sphere(a: SphereArgs) -> Result<()> {
             name: "preview".into(),
             model: model.clone(),
             emission: Spectrum::BLACK,
+            two_sided: true,
         };
         let floor = Material {
             name: "floor".into(),
@@ -397,6 +398,7 @@ fn sphere(a: SphereArgs) -> Result<()> {
                 reflectance: Spectrum::gray(0.35),
             }),
             emission: Spectrum::BLACK,
+            two_sided: true,
         };
         let lights = vec![
             Source::Point(PointLight {

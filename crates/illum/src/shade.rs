@@ -100,6 +100,9 @@ pub fn local_illumination(
     sampler: &mut PixelSampler,
     rays: &mut RayCount,
 ) -> Spectrum {
+    if !shading.materials[it.material as usize].two_sided && it.ng.dot(wo) < 0.0 {
+        return Spectrum::BLACK; // a one-sided surface seen from behind
+    }
     let surface = Surface::new(shading, it, wo);
     let traced = matches!(shading.occlusion, Occlusion::Traced);
     let mis = traced && scene.settings.mis && !surface.model.is_delta();

@@ -147,6 +147,7 @@ impl SpectralScene {
                 name: String::new(),
                 model: sp.model(&m.model, w),
                 emission: sp.illuminant(m.emission, w),
+                two_sided: m.two_sided,
             }));
         self.lights.clear();
         self.lights.extend(scene.lights.iter().map(|l| match l {

@@ -22,7 +22,7 @@ use crate::spectrum::{Spectrum, ior};
 /// The model names `model = …` accepts.
 pub const MODELS: &[&str] = &["lambert", "mirror", "phong", "blinn-phong", "cook-torrance"];
 
-const COMMON: &[&str] = &["name", "model", "emission"];
+const COMMON: &[&str] = &["name", "model", "emission", "two_sided"];
 const FRESNEL: &[&str] = &["conductor", "eta", "k", "ior", "f0"];
 
 /// The keys a model accepts: the common ones plus its own.
@@ -92,10 +92,15 @@ pub(super) fn material(t: &Table, name: String) -> Result<Material> {
         Some(f) => f.color(None)?,
         None => Spectrum::BLACK,
     };
+    let two_sided = match t.get("two_sided") {
+        Some(f) => f.bool()?,
+        None => true,
+    };
     Ok(Material {
         name,
         model,
         emission,
+        two_sided,
     })
 }
 

@@ -125,6 +125,9 @@ pub struct Material {
     pub model: Model,
     /// Radiance L_e [W/(m² sr)] emitted from the front side.
     pub emission: Spectrum,
+    /// Whether the surface reflects on both sides (else it is black from
+    /// behind, as Mitsuba's BSDFs are).
+    pub two_sided: bool,
 }
 
 /// One shape of the scene, in world space.

@@ -42,8 +42,10 @@ pub fn radiance(
             l += weight * material.emission;
         }
         l += weight * local_illumination(scene, shading, &it, wo, sampler, rays);
-        // Follow the mirror ray of a delta BRDF while segments remain.
-        if !material.model.is_delta() || segment == scene.settings.max_depth {
+        // Follow the mirror ray of a delta BRDF while segments remain (not
+        // from the back of a one-sided surface).
+        let behind = !material.two_sided && it.ng.dot(wo) < 0.0;
+        if !material.model.is_delta() || segment == scene.settings.max_depth || behind {
             break;
         }
         let surface = Surface::new(shading, &it, wo);

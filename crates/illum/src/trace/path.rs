@@ -73,8 +73,8 @@ pub fn radiance(
             };
             l += beta * material.emission * w;
         }
-        if depth == settings.max_depth {
-            break;
+        if depth == settings.max_depth || (!front && !material.two_sided) {
+            break; // the end of the path, or a one-sided surface from behind
         }
         let surface = Surface::new(shading, &it, wo);
         let delta = surface.model.is_delta();

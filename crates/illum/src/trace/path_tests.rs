@@ -61,6 +61,7 @@ fn furnace(rho: f32, max_depth: u32, rr_depth: u32) -> Scene {
             reflectance: Spectrum::gray(rho),
         }),
         emission: Spectrum::gray(1.0),
+        two_sided: true,
     };
     Scene::new(
         camera,
@@ -169,4 +170,41 @@ fn with_two_segments_the_path_tracer_is_the_direct_renderer() {
         );
         assert!(path.0 > 0.01);
     }
+}
+
+#[test]
+fn a_one_sided_surface_is_black_from_behind() {
+    // A quad whose front faces +z (u × v), with the camera and a point
+    // light behind it: two-sided, it reflects the light (and, in the direct
+    // renderer, the ambient term) there; one-sided, it is black.
+    let text = |two_sided: bool| {
+        format!(
+            "[camera]\neye = [0, 0, -3]\nlook_at = [0, 0, 0]\n\
+             [[material]]\nname = \"m\"\nmodel = \"lambert\"\nreflectance = 0.5\ntwo_sided = {two_sided}\n\
+             [[light]]\ntype = \"ambient\"\nintensity = 0.2\n\
+             [[light]]\ntype = \"point\"\nposition = [0, 0, -2]\nintensity = 4\n\
+             [[shape]]\ntype = \"quad\"\ncorner = [-1, -1, 0]\nu = [2, 0, 0]\nv = [0, 2, 0]\nmaterial = \"m\"\n"
+        )
+    };
+    let eye = Vec3::new(0.0, 0.0, -3.0);
+    let ray = Ray::new(eye, Vec3::Z);
+    let direct = |two_sided| {
+        crate::test_support::trace(&scene(&text(two_sided)), &ray)
+            .0
+            .r
+    };
+    let path = |two_sided| estimate(&scene(&text(two_sided)), eye, 16, |_| Vec3::Z).0;
+    // Point light: 0.5/π · 4/2² ≈ 0.159, plus the ambient 0.5 · 0.2 (direct only).
+    assert!(
+        (direct(true) - (0.5 / std::f32::consts::PI + 0.1)).abs() < 1e-4,
+        "{}",
+        direct(true)
+    );
+    assert!(
+        (path(true) - 0.5 / std::f64::consts::PI).abs() < 1e-4,
+        "{}",
+        path(true)
+    );
+    assert_eq!(direct(false), 0.0);
+    assert_eq!(path(false), 0.0);
 }
