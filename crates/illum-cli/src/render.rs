@@ -9,6 +9,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use crate::BadInput;
 use illum::film::{self, OutputOptions};
 use illum::raster::{Interpolation, ShadingMode};
+use illum::sampling::SamplerKind;
 use illum::scene::{self, MAX_SPP, RendererKind, Scene};
 
 #[derive(clap::Args)]
@@ -38,6 +39,9 @@ pub struct Args {
     /// software rasterizer) (overrides [render] renderer).
     #[arg(long, value_name = "NAME")]
     renderer: Option<String>,
+    /// Random numbers: independent or sobol (overrides [render] sampler).
+    #[arg(long, value_name = "NAME")]
+    sampler: Option<String>,
     /// The rasterizer's polygon shading: flat, gouraud or phong (overrides
     /// [render] shading).
     #[arg(long, value_name = "MODE")]
@@ -93,6 +97,10 @@ fn apply_overrides(scene: &mut Scene, args: &Args) -> Result<()> {
     if let Some(r) = &args.renderer {
         scene.settings.renderer =
             RendererKind::from_name(r).ok_or_else(|| named("renderer", r, RendererKind::NAMES))?;
+    }
+    if let Some(s) = &args.sampler {
+        scene.settings.sampler =
+            SamplerKind::from_name(s).ok_or_else(|| named("sampler", s, SamplerKind::NAMES))?;
     }
     if let Some(s) = &args.shading {
         scene.settings.shading =

@@ -108,7 +108,8 @@ fn render_tile(scene: &Scene, x0: u32, y0: u32, tile: &mut Film) -> u64 {
             let (x, y) = (x0 + tx, y0 + ty);
             let pixel = y as u64 * width + x as u64;
             for s in 0..spp {
-                let mut sampler = PixelSampler::new(seed, pixel, s, spp);
+                let mut sampler =
+                    PixelSampler::new(seed, pixel, s, spp).with_kind(scene.settings.sampler);
                 let film_point = Vec2::new(x as f32, y as f32) + sampler.pixel_offset();
                 let ray = scene.camera.ray(film_point);
                 let l = if scene.settings.spectral {

@@ -94,9 +94,73 @@ pub fn multi_jitter(s: u32, count: u32, p: u32) -> Vec2 {
 /// The largest f32 below 1.
 pub const ONE_MINUS_EPSILON: f32 = 1.0 - f32::EPSILON / 2.0;
 
+/// The first two dimensions of the Sobol sequence, a (0, 2)-sequence in
+/// base 2, as 32-bit fractions: dimension 0 is the van der Corput radical
+/// inverse (the bits of i reversed), dimension 1 has the generator matrix
+/// of Sobol's second dimension (all direction numbers m_k = 1). Each block
+/// of 2^m consecutive points is a (0, m, 2)-net: every elementary interval
+/// of area 2^−m holds exactly one point.
+pub fn sobol_2d(i: u32) -> (u32, u32) {
+    let mut y = 0u32;
+    let (mut v, mut bits) = (1u32 << 31, i);
+    while bits != 0 {
+        if bits & 1 != 0 {
+            y ^= v;
+        }
+        bits >>= 1;
+        v ^= v >> 1;
+    }
+    (i.reverse_bits(), y)
+}
+
+/// A nested uniform (Owen) scramble of a 32-bit fraction, by hashing: each
+/// bit is flipped depending on the bits above it and the seed (the
+/// Laine–Karras construction in reversed bit order, as in pbrt-v4), so the
+/// net structure survives and the points become randomized.
+pub fn owen_scramble(v: u32, seed: u32) -> u32 {
+    let mut v = v.reverse_bits();
+    v ^= v.wrapping_mul(0x3d20_adea);
+    v = v.wrapping_add(seed);
+    v = v.wrapping_mul((seed >> 16) | 1);
+    v ^= v.wrapping_mul(0x0552_6c56);
+    v ^= v.wrapping_mul(0x53a2_2864);
+    v.reverse_bits()
+}
+
+/// A 32-bit fraction as an f32 in [0, 1) (its top 24 bits).
+fn fraction(v: u32) -> f32 {
+    (v >> 8) as f32 * (1.0 / (1u32 << 24) as f32)
+}
+
+/// Where the numbers after the pixel position come from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum SamplerKind {
+    /// Independent uniform numbers, hashed from (pixel, sample, dimension, seed).
+    #[default]
+    Independent,
+    /// Owen-scrambled Sobol points, two dimensions at a time, the pixel's
+    /// samples shuffled differently for each pair of dimensions (pbrt-v4's
+    /// padded Sobol sampler): stratified in every pair for a power-of-two
+    /// sample count.
+    Sobol,
+}
+
+impl SamplerKind {
+    pub const NAMES: &[&str] = &["independent", "sobol"];
+
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "independent" => Some(Self::Independent),
+            "sobol" => Some(Self::Sobol),
+            _ => None,
+        }
+    }
+}
+
 /// The random numbers of one camera sample: sample `sample` of `count` in
 /// pixel `pixel`. Dimensions 0 and 1 are the stratified position inside
-/// the pixel; every later dimension is an independent uniform number.
+/// the pixel; every later dimension is an independent uniform number, or
+/// with [`SamplerKind::Sobol`] a scrambled Sobol coordinate.
 #[derive(Clone, Debug)]
 pub struct PixelSampler {
     seed: u64,
@@ -104,6 +168,7 @@ pub struct PixelSampler {
     sample: u32,
     count: u32,
     dimension: u64,
+    kind: SamplerKind,
 }
 
 impl PixelSampler {
@@ -114,7 +179,25 @@ impl PixelSampler {
             sample,
             count,
             dimension: 2,
+            kind: SamplerKind::Independent,
         }
+    }
+
+    /// The same sampler drawing its numbers the way `kind` says.
+    pub fn with_kind(self, kind: SamplerKind) -> Self {
+        Self { kind, ..self }
+    }
+
+    /// The Sobol point for the pair of dimensions starting at the current one.
+    fn sobol_pair(&mut self) -> Vec2 {
+        let h = hash4(self.pixel, self.dimension, 0x50B0_1D1E, self.seed);
+        self.dimension += 2;
+        let index = permute(self.sample, self.count, h as u32);
+        let (x, y) = sobol_2d(index);
+        Vec2::new(
+            fraction(owen_scramble(x, (h >> 32) as u32)),
+            fraction(owen_scramble(y, (h >> 16) as u32 ^ 0x9E37_79B9)),
+        )
     }
 
     /// The position inside the pixel, in [0, 1)².
@@ -123,14 +206,20 @@ impl PixelSampler {
         multi_jitter(self.sample, self.count, pattern)
     }
 
-    /// The next independent uniform number in [0, 1).
+    /// The next uniform number in [0, 1).
     pub fn next_1d(&mut self) -> f32 {
+        if self.kind == SamplerKind::Sobol {
+            return self.sobol_pair().x;
+        }
         let u = hash_to_unit(self.pixel, self.sample as u64, self.dimension, self.seed);
         self.dimension += 1;
         u
     }
 
     pub fn next_2d(&mut self) -> Vec2 {
+        if self.kind == SamplerKind::Sobol {
+            return self.sobol_pair();
+        }
         Vec2::new(self.next_1d(), self.next_1d())
     }
 
@@ -139,8 +228,11 @@ impl PixelSampler {
     pub fn stratified_2d(&mut self, n: u32) -> impl Iterator<Item = Vec2> + use<> {
         let h = hash4(self.pixel, self.sample as u64, self.dimension, self.seed);
         self.dimension += 1;
+        let sobol = (n == 1 && self.kind == SamplerKind::Sobol).then(|| self.sobol_pair());
         (0..n).map(move |k| {
-            if n == 1 {
+            if let Some(p) = sobol {
+                p
+            } else if n == 1 {
                 // One point: two independent numbers from the hash's bits.
                 let unit = |bits: u64| (bits & 0xFF_FFFF) as f32 * (1.0 / (1u64 << 24) as f32);
                 Vec2::new(unit(h >> 40), unit(h >> 16))
@@ -192,6 +284,59 @@ mod tests {
             assert!(cols.iter().all(|&c| c == 1), "count {count}: columns");
             assert!(rows.iter().all(|&c| c == 1), "count {count}: rows");
         }
+    }
+
+    #[test]
+    fn sobol_blocks_are_0_m_2_nets_before_and_after_scrambling() {
+        // Every elementary interval [a/2^i, (a+1)/2^i) × [b/2^j, (b+1)/2^j)
+        // with i + j = m holds exactly one of the points 0 .. 2^m − 1.
+        let m = 6;
+        for seed in [None, Some(7u32), Some(0xDEAD_BEEF)] {
+            let pts: Vec<(u32, u32)> = (0..1u32 << m)
+                .map(|i| {
+                    let (x, y) = sobol_2d(i);
+                    match seed {
+                        None => (x, y),
+                        Some(s) => (owen_scramble(x, s), owen_scramble(y, s ^ 0x1234_5678)),
+                    }
+                })
+                .collect();
+            for i in 0..=m {
+                let j = m - i;
+                let mut count = vec![0u32; 1 << m];
+                for &(x, y) in &pts {
+                    let (a, b) = (
+                        x.checked_shr(32 - i).unwrap_or(0),
+                        y.checked_shr(32 - j).unwrap_or(0),
+                    );
+                    count[((a << j) | b) as usize] += 1;
+                }
+                assert!(count.iter().all(|&c| c == 1), "seed {seed:?}, {i}×{j}");
+            }
+        }
+    }
+
+    #[test]
+    fn sobol_samples_integrate_a_smooth_function_with_less_error() {
+        // ∫∫ x y e^(x+y) dx dy over [0,1]² = 1: the mean squared error of
+        // 64-sample estimates over many pixels, independent against Sobol.
+        let f = |p: Vec2| p.x * p.y * (p.x + p.y).exp();
+        let mse = |kind: SamplerKind| {
+            let mut sum = 0.0f64;
+            for pixel in 0..200u64 {
+                let est: f64 = (0..64)
+                    .map(|s| {
+                        let mut sampler = PixelSampler::new(1, pixel, s, 64).with_kind(kind);
+                        f(sampler.next_2d()) as f64
+                    })
+                    .sum::<f64>()
+                    / 64.0;
+                sum += (est - 1.0).powi(2);
+            }
+            sum / 200.0
+        };
+        let (independent, sobol) = (mse(SamplerKind::Independent), mse(SamplerKind::Sobol));
+        assert!(sobol < 0.1 * independent, "{sobol} vs {independent}");
     }
 
     #[test]

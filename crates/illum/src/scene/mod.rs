@@ -21,6 +21,7 @@ use crate::error::{Error, Result};
 use crate::geometry::{Disk, Mesh, Ray, Sphere, gamma};
 use crate::light::{AmbientLight, AreaLight, Emitter, Source};
 use crate::raster::{Interpolation, ShadingMode};
+use crate::sampling::SamplerKind;
 use crate::spectrum::Spectrum;
 use crate::trace::bvh::{Bvh, Primitive, Shape};
 
@@ -59,6 +60,8 @@ pub struct RenderSettings {
     pub max_depth: u32,
     /// The path tracer's Russian roulette starts at this many segments.
     pub rr_depth: u32,
+    /// How the numbers after the pixel position are drawn.
+    pub sampler: SamplerKind,
     /// Where to write the image, relative to the working directory.
     pub output: Option<std::path::PathBuf>,
     /// Render at sampled wavelengths instead of in RGB (`crate::spectral`).
@@ -102,6 +105,7 @@ impl Default for RenderSettings {
             seed: 0,
             max_depth: 8,
             rr_depth: 5,
+            sampler: SamplerKind::Independent,
             output: None,
             spectral: false,
             light_samples: 1,

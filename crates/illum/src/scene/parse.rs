@@ -21,6 +21,7 @@ use crate::light::{
     Source as LightSource, SpotLight,
 };
 use crate::raster::{Interpolation, ShadingMode};
+use crate::sampling::SamplerKind;
 use crate::spectrum::Spectrum;
 
 pub(super) fn parse(text: &str, file: &Path, read_file: ReadFile) -> Result<Scene> {
@@ -150,6 +151,7 @@ fn render(t: &Table) -> Result<RenderSettings> {
         "seed",
         "max_depth",
         "rr_depth",
+        "sampler",
         "output",
         "spectral",
         "light_samples",
@@ -175,6 +177,9 @@ fn render(t: &Table) -> Result<RenderSettings> {
     }
     if let Some(f) = t.get("max_depth") {
         s.max_depth = f.integer(1, 1024)? as u32;
+    }
+    if let Some(f) = t.get("sampler") {
+        s.sampler = named(&f, "sampler", SamplerKind::from_name, SamplerKind::NAMES)?;
     }
     if let Some(f) = t.get("rr_depth") {
         s.rr_depth = f.integer(1, 1024)? as u32;

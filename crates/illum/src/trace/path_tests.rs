@@ -208,3 +208,29 @@ fn a_one_sided_surface_is_black_from_behind() {
     assert_eq!(direct(false), 0.0);
     assert_eq!(path(false), 0.0);
 }
+
+#[test]
+fn the_sobol_sampler_converges_to_the_same_furnace() {
+    // 4096 Sobol samples of one pixel: the furnace's L_e / (1 − ρ) again.
+    let s = furnace(0.6, 1024, 3);
+    let dir = Vec3::new(0.3, -0.2, 1.0).normalize();
+    let n = 4096;
+    let (mut sum, mut sum2) = (0.0f64, 0.0f64);
+    for i in 0..n {
+        let mut sampler =
+            PixelSampler::new(5, 0, i, n).with_kind(crate::sampling::SamplerKind::Sobol);
+        let l = super::path::radiance(
+            &s,
+            &Shading::of(&s),
+            &Ray::new(Vec3::ZERO, dir),
+            &mut sampler,
+            &mut RayCount::default(),
+        )
+        .r as f64;
+        sum += l;
+        sum2 += l * l;
+    }
+    let mean = sum / n as f64;
+    let err = ((sum2 / n as f64 - mean * mean) / n as f64).sqrt();
+    assert_within((mean, err), 2.5, "Sobol furnace");
+}
