@@ -9,6 +9,7 @@ mod bench;
 mod brdf;
 mod compare;
 mod compare_images;
+mod merge;
 mod plot;
 mod radiometry;
 mod render;
@@ -49,6 +50,8 @@ enum Command {
     /// Render variants of a scene side by side: shading methods (flat,
     /// Gouraud, Phong), lighting models or renderers, one labelled panel each.
     Compare(compare::Args),
+    /// Assemble the parts of an image rendered with --tile I/N.
+    Merge(merge::Args),
     /// Compare an image with a reference (EXR or PFM): per-channel means,
     /// relative mean difference, RMSE.
     CompareImages(compare_images::Args),
@@ -74,6 +77,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Brdf(cmd) => brdf::run(cmd),
         Command::Compare(args) => compare::run(args),
         Command::CompareImages(args) => compare_images::run(args),
+        Command::Merge(args) => merge::run(args),
     }
 }
 

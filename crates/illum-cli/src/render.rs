@@ -9,6 +9,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use crate::BadInput;
 use illum::film::{self, OutputOptions};
 use illum::raster::{Interpolation, ShadingMode};
+use illum::render::Part;
 use illum::sampling::SamplerKind;
 use illum::scene::{self, MAX_SPP, RendererKind, Scene};
 
@@ -39,6 +40,11 @@ pub struct Args {
     /// software rasterizer) (overrides [render] renderer).
     #[arg(long, value_name = "NAME")]
     renderer: Option<String>,
+    /// Render only part I of N (0 ≤ I < N; bands of whole tile rows, top to
+    /// bottom) into an .exr that `illum merge` assembles; the merged image is
+    /// bit-identical to the whole render.
+    #[arg(long, value_name = "I/N", value_parser = parse_part)]
+    tile: Option<Part>,
     /// Random numbers: independent or sobol (overrides [render] sampler).
     #[arg(long, value_name = "NAME")]
     sampler: Option<String>,
@@ -64,6 +70,20 @@ pub struct Args {
     /// Dither PNG output instead of rounding (removes banding in gradients).
     #[arg(long)]
     dither: bool,
+}
+
+fn parse_part(s: &str) -> Result<Part, String> {
+    let (i, n) = s.split_once('/').ok_or("expected I/N, e.g. 0/4")?;
+    let num = |v: &str| {
+        v.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("`{v}` is not a whole number"))
+    };
+    let (index, count) = (num(i)?, num(n)?);
+    if count == 0 || index >= count {
+        return Err(format!("{index}/{count}: need 0 ≤ I < N"));
+    }
+    Ok(Part { index, count })
 }
 
 pub fn parse_resolution(s: &str) -> Result<(u32, u32), String> {
@@ -172,17 +192,37 @@ fn render(args: &Args) -> Result<()> {
         .expect("valid template")
         .progress_chars("=> "),
     );
-    let (film, stats) = illum::render::render(&scene, &|done, _| bar.set_position(done));
+    if args.tile.is_some() {
+        if scene.settings.renderer == RendererKind::Raster {
+            return Err(BadInput("--tile: the rasterizer renders whole images".into()).into());
+        }
+        let exr = out
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        if exr.as_deref() != Some("exr") {
+            return Err(BadInput(format!(
+                "{}: with --tile the output must be an .exr (for illum merge)",
+                out.display()
+            ))
+            .into());
+        }
+    }
+    let part = args.tile.unwrap_or(Part::WHOLE);
+    let (film, stats) = illum::render::render_part(&scene, part, &|done, _| bar.set_position(done));
     bar.finish_and_clear();
 
-    film::write(
-        &film,
-        &out,
-        &OutputOptions {
-            exposure: args.exposure,
-            dither: args.dither,
-        },
-    )?;
+    match args.tile {
+        Some(part) => film::write_part(&film, &out, part)?,
+        None => film::write(
+            &film,
+            &out,
+            &OutputOptions {
+                exposure: args.exposure,
+                dither: args.dither,
+            },
+        )?,
+    }
     let scene_name = args
         .scene
         .as_ref()
@@ -204,6 +244,13 @@ fn render(args: &Args) -> Result<()> {
         stats.elapsed.as_secs_f64(),
         out.display(),
     );
+    if let Some(part) = args.tile {
+        let (y0, y1) = part.rows(h);
+        summary.push_str(&format!(
+            " (part {}/{}: rows {y0}..{y1})",
+            part.index, part.count
+        ));
+    }
     if film.rejected > 0 {
         summary.push_str(&format!(
             " ({} non-finite samples discarded)",

@@ -726,3 +726,45 @@ fn compare_puts_the_shading_methods_side_by_side() {
         stderr(&o)
     );
 }
+
+#[test]
+fn parts_rendered_by_separate_processes_merge_to_the_same_bits() {
+    let dir = workdir("tiles");
+    let render = |extra: &[&str], out: &str| {
+        let mut a = vec!["render", "--res", "40x70", "--spp", "2", "-o", out];
+        a.extend_from_slice(extra);
+        let o = illum(&a, &dir);
+        assert!(o.status.success(), "{}", stderr(&o));
+    };
+    render(&[], "whole.exr");
+    for i in 0..3 {
+        render(&["--tile", &format!("{i}/3")], &format!("part{i}.exr"));
+    }
+    let o = illum(
+        &[
+            "merge",
+            "part2.exr",
+            "part0.exr",
+            "part1.exr",
+            "-o",
+            "merged.exr",
+        ],
+        &dir,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let bits = |f: &str| {
+        let img = illum::film::read_image(&dir.join(f)).unwrap();
+        img.pixels
+            .iter()
+            .flatten()
+            .map(|v| v.to_bits())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(bits("merged.exr"), bits("whole.exr"));
+    // A missing part and a part given twice are errors.
+    let o = illum(&["merge", "part0.exr", "part1.exr", "-o", "m.exr"], &dir);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("part 2/3 is missing"), "{}", stderr(&o));
+    let o = illum(&["render", "--tile", "3/3", "-o", "x.exr"], &dir);
+    assert_eq!(o.status.code(), Some(2));
+}

@@ -40,16 +40,47 @@ impl RenderStats {
 /// `progress(done, total)` is called from worker threads as tiles finish,
 /// counting pixels.
 pub fn render(scene: &Scene, progress: &(dyn Fn(u64, u64) + Sync)) -> (Film, RenderStats) {
+    render_part(scene, Part::WHOLE, progress)
+}
+
+/// Part `index` of `count` of an image: a band of whole rows of tiles.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Part {
+    pub index: u32,
+    pub count: u32,
+}
+
+impl Part {
+    pub const WHOLE: Self = Self { index: 0, count: 1 };
+
+    /// The rows [y0, y1) of an image of `height` rows this part renders:
+    /// tile rows ⌊i R / N⌋ .. ⌊(i + 1) R / N⌋ of the R = ⌈height / TILE⌉.
+    pub fn rows(&self, height: u32) -> (u32, u32) {
+        let r = height.div_ceil(TILE) as u64;
+        let band = |i: u64| ((i * r / self.count as u64) as u32 * TILE).min(height);
+        (band(self.index as u64), band(self.index as u64 + 1))
+    }
+}
+
+/// Renders only the rows of `part` (the others stay black, with no
+/// samples); every pixel gets the same bits as in the whole render, since
+/// its samples do not depend on which tiles are rendered.
+pub fn render_part(
+    scene: &Scene,
+    part: Part,
+    progress: &(dyn Fn(u64, u64) + Sync),
+) -> (Film, RenderStats) {
     if scene.settings.renderer == RendererKind::Raster {
         return crate::raster::render(scene);
     }
     let start = Instant::now();
     let cam = &scene.camera;
     let (w, h) = (cam.width, cam.height);
-    let tiles: Vec<(u32, u32)> = (0..h.div_ceil(TILE))
+    let (y0, y1) = part.rows(h);
+    let tiles: Vec<(u32, u32)> = (y0 / TILE..y1.div_ceil(TILE))
         .flat_map(|ty| (0..w.div_ceil(TILE)).map(move |tx| (tx * TILE, ty * TILE)))
         .collect();
-    let total = w as u64 * h as u64;
+    let total = w as u64 * (y1 - y0) as u64;
     let done = AtomicU64::new(0);
     let results: Vec<(Film, u64)> = tiles
         .par_iter()

@@ -8,7 +8,7 @@ mod read;
 mod write;
 
 pub use read::{Image, decode_exr, decode_image, decode_pfm, read_image};
-pub use write::{OutputOptions, encode_8bit, write};
+pub use write::{OutputOptions, PART_PREFIX, encode_8bit, write, write_part};
 
 use crate::spectrum::Rgb;
 

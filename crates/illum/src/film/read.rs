@@ -9,6 +9,8 @@ pub struct Image {
     pub width: usize,
     pub height: usize,
     pub pixels: Vec<[f32; 3]>,
+    /// The EXR layer's name, if it has one.
+    pub name: Option<String>,
 }
 
 /// Reads an `.exr` or `.pfm` file (by its extension); the error names the file.
@@ -47,11 +49,18 @@ pub fn decode_exr(bytes: &[u8]) -> Result<Image, String> {
         .from_buffered(std::io::Cursor::new(bytes))
         .map_err(|e| format!("cannot read the EXR image: {e}"))?;
     let size = img.layer_data.size;
+    let name = img
+        .layer_data
+        .attributes
+        .layer_name
+        .as_ref()
+        .map(|t| t.to_string());
     let (_, pixels) = img.layer_data.channel_data.pixels;
     Ok(self::Image {
         width: size.width(),
         height: size.height(),
         pixels,
+        name,
     })
 }
 
@@ -128,6 +137,7 @@ pub fn decode_pfm(bytes: &[u8]) -> Result<Image, String> {
         width,
         height,
         pixels,
+        name: None,
     })
 }
 

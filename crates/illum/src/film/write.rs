@@ -92,13 +92,58 @@ fn write_png(film: &Film, pixels: &[Rgb], path: &Path, o: &OutputOptions) -> Res
 }
 
 fn write_exr(film: &Film, pixels: &[Rgb], path: &Path) -> Result<(), String> {
-    let w = film.width as usize;
-    exr::prelude::write_rgb_file(path, w, film.height as usize, |x, y| {
-        let p = pixels[y * w + x];
-        (p.r, p.g, p.b)
-    })
-    .map_err(|e| e.to_string())
+    write_exr_named(film, pixels, path, None)
 }
+
+/// An OpenEXR file of the film whose layer is called `name`, if given.
+fn write_exr_named(
+    film: &Film,
+    pixels: &[Rgb],
+    path: &Path,
+    name: Option<&str>,
+) -> Result<(), String> {
+    use exr::prelude::*;
+    let w = film.width as usize;
+    let channels = SpecificChannels::rgb(|p: Vec2<usize>| {
+        let c = pixels[p.y() * w + p.x()];
+        (c.r, c.g, c.b)
+    });
+    let attributes = match name {
+        Some(n) => LayerAttributes::named(n),
+        None => LayerAttributes::default(),
+    };
+    let layer = Layer::new(
+        (w, film.height as usize),
+        attributes,
+        Encoding::FAST_LOSSLESS,
+        channels,
+    );
+    exr::image::Image::from_layer(layer)
+        .write()
+        .to_file(path)
+        .map_err(|e| e.to_string())
+}
+
+/// Writes part `part` of a film (see [`crate::render::Part`]) as an EXR
+/// whose layer name records the part ("illum part I/N"), for `merge`.
+pub fn write_part(film: &Film, path: &Path, part: crate::render::Part) -> Result<()> {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    let err = |message: String| Error::Image {
+        path: path.to_path_buf(),
+        message,
+    };
+    if ext.as_deref() != Some("exr") {
+        return Err(err("a part of an image is written as .exr".into()));
+    }
+    let name = format!("{PART_PREFIX}{}/{}", part.index, part.count);
+    write_exr_named(film, &film.pixels(), path, Some(&name)).map_err(err)
+}
+
+/// The layer-name prefix of a part file.
+pub const PART_PREFIX: &str = "illum part ";
 
 fn write_pfm(film: &Film, pixels: &[Rgb], path: &Path) -> std::io::Result<()> {
     let mut out = std::io::BufWriter::new(std::fs::File::create(path)?);

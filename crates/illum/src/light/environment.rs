@@ -216,6 +216,7 @@ mod tests {
             width: w,
             height: h,
             pixels,
+            name: None,
         })
         .unwrap()
     }
@@ -280,12 +281,14 @@ mod tests {
             width: 2,
             height: 1,
             pixels: vec![[1.0, f32::NAN, 0.0], [0.0; 3]],
+            name: None,
         };
         assert!(EnvironmentMap::new(&bad).unwrap_err().contains("(0, 0)"));
         let black = Image {
             width: 2,
             height: 1,
             pixels: vec![[0.0; 3]; 2],
+            name: None,
         };
         assert!(EnvironmentMap::new(&black).unwrap_err().contains("black"));
     }

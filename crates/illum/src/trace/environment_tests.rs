@@ -93,6 +93,7 @@ fn a_floor_under_a_map_receives_the_maps_irradiance() {
             width: w,
             height: h,
             pixels,
+            name: None,
         })
         .unwrap(),
     );
