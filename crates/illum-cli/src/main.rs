@@ -9,6 +9,7 @@ mod bench;
 mod brdf;
 mod compare;
 mod compare_images;
+mod interrupt;
 mod merge;
 mod plot;
 mod radiometry;

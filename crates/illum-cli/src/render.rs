@@ -9,9 +9,10 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use crate::BadInput;
 use illum::film::{self, OutputOptions};
 use illum::raster::{Interpolation, ShadingMode};
-use illum::render::Part;
+use illum::render::{Part, Stop};
 use illum::sampling::SamplerKind;
 use illum::scene::{self, MAX_SPP, RendererKind, Scene};
+use std::time::Duration;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -45,6 +46,10 @@ pub struct Args {
     /// bit-identical to the whole render.
     #[arg(long, value_name = "I/N", value_parser = parse_part)]
     tile: Option<Part>,
+    /// Render progressively for at most this many seconds, then write the
+    /// image of the samples taken (Ctrl-C does the same at any time).
+    #[arg(long, value_name = "SECONDS", value_parser = parse_seconds)]
+    time_limit: Option<f64>,
     /// Random numbers: independent or sobol (overrides [render] sampler).
     #[arg(long, value_name = "NAME")]
     sampler: Option<String>,
@@ -70,6 +75,14 @@ pub struct Args {
     /// Dither PNG output instead of rounding (removes banding in gradients).
     #[arg(long)]
     dither: bool,
+}
+
+fn parse_seconds(s: &str) -> Result<f64, String> {
+    s.trim()
+        .parse::<f64>()
+        .ok()
+        .filter(|t| t.is_finite() && *t > 0.0 && *t < 1e9)
+        .ok_or_else(|| format!("`{s}` is not a positive number of seconds"))
 }
 
 fn parse_part(s: &str) -> Result<Part, String> {
@@ -209,7 +222,15 @@ fn render(args: &Args) -> Result<()> {
         }
     }
     let part = args.tile.unwrap_or(Part::WHOLE);
-    let (film, stats) = illum::render::render_part(&scene, part, &|done, _| bar.set_position(done));
+    let stop = Stop {
+        time_limit: args.time_limit.map(Duration::from_secs_f64),
+        interrupted: &crate::interrupt::requested,
+    };
+    crate::interrupt::install();
+    let (film, stats) = illum::render::render_progressive(&scene, part, stop, &|done, total| {
+        bar.set_length(total);
+        bar.set_position(done);
+    });
     bar.finish_and_clear();
 
     match args.tile {
@@ -244,8 +265,16 @@ fn render(args: &Args) -> Result<()> {
         stats.elapsed.as_secs_f64(),
         out.display(),
     );
+    let (y0, y1) = args.tile.unwrap_or(Part::WHOLE).rows(h);
+    let wanted = w as u64 * (y1 - y0) as u64 * scene.settings.spp as u64;
+    if stats.samples < wanted {
+        summary.push_str(&format!(
+            " (stopped early: {} of {wanted} samples, {:.1} spp on average)",
+            stats.samples,
+            stats.samples as f64 / (w as u64 * (y1 - y0) as u64) as f64
+        ));
+    }
     if let Some(part) = args.tile {
-        let (y0, y1) = part.rows(h);
         summary.push_str(&format!(
             " (part {}/{}: rows {y0}..{y1})",
             part.index, part.count

@@ -62,12 +62,46 @@ impl Part {
     }
 }
 
+/// When to end a render before all its samples are taken.
+#[derive(Clone, Copy)]
+pub struct Stop<'a> {
+    /// Start no more work once this much time has passed.
+    pub time_limit: Option<Duration>,
+    /// Start no more work once this returns true (e.g. after Ctrl-C).
+    pub interrupted: &'a (dyn Fn() -> bool + Sync),
+}
+
+impl Stop<'_> {
+    pub const NEVER: Stop<'static> = Stop {
+        time_limit: None,
+        interrupted: &|| false,
+    };
+
+    fn now(&self, start: Instant) -> bool {
+        (self.interrupted)() || self.time_limit.is_some_and(|t| start.elapsed() >= t)
+    }
+}
+
 /// Renders only the rows of `part` (the others stay black, with no
 /// samples); every pixel gets the same bits as in the whole render, since
 /// its samples do not depend on which tiles are rendered.
 pub fn render_part(
     scene: &Scene,
     part: Part,
+    progress: &(dyn Fn(u64, u64) + Sync),
+) -> (Film, RenderStats) {
+    render_progressive(scene, part, Stop::NEVER, progress)
+}
+
+/// Renders the rows of `part` in passes of samples (every pixel's samples
+/// 0..k, then k..2k, …, each pixel adding its samples in order, so a
+/// complete render has the bits of a single pass), until all `spp` are
+/// taken or `stop` says so; a tile already started is finished. The
+/// stats count the samples taken. `progress(done, total)` counts samples.
+pub fn render_progressive(
+    scene: &Scene,
+    part: Part,
+    stop: Stop,
     progress: &(dyn Fn(u64, u64) + Sync),
 ) -> (Film, RenderStats) {
     if scene.settings.renderer == RendererKind::Raster {
@@ -80,27 +114,39 @@ pub fn render_part(
     let tiles: Vec<(u32, u32)> = (y0 / TILE..y1.div_ceil(TILE))
         .flat_map(|ty| (0..w.div_ceil(TILE)).map(move |tx| (tx * TILE, ty * TILE)))
         .collect();
-    let total = w as u64 * (y1 - y0) as u64;
+    let spp = scene.settings.spp;
+    let total = w as u64 * (y1 - y0) as u64 * spp as u64;
     let done = AtomicU64::new(0);
-    let results: Vec<(Film, u64)> = tiles
-        .par_iter()
-        .map(|&(x0, y0)| {
-            let (tw, th) = (TILE.min(w - x0), TILE.min(h - y0));
-            let mut tile = Film::new(tw, th);
-            let rays = render_tile(scene, x0, y0, &mut tile);
-            let n =
-                done.fetch_add(tw as u64 * th as u64, Ordering::Relaxed) + tw as u64 * th as u64;
-            progress(n, total);
-            (tile, rays)
-        })
+    let mut films: Vec<(Film, u64)> = tiles
+        .iter()
+        .map(|&(x0, y0)| (Film::new(TILE.min(w - x0), TILE.min(h - y0)), 0))
         .collect();
+    // Passes of at most 16 samples per pixel: a stop waits at most for the
+    // tiles in progress of one pass.
+    let pass = spp.div_ceil(16).clamp(1, 16);
+    let mut s0 = 0;
+    while s0 < spp && !stop.now(start) {
+        let s1 = (s0 + pass).min(spp);
+        films
+            .par_iter_mut()
+            .zip(&tiles)
+            .for_each(|((tile, rays), &(x0, y0))| {
+                if stop.now(start) {
+                    return;
+                }
+                *rays += render_tile(scene, x0, y0, s0..s1, tile);
+                let n = tile.width as u64 * tile.height as u64 * (s1 - s0) as u64;
+                progress(done.fetch_add(n, Ordering::Relaxed) + n, total);
+            });
+        s0 = s1;
+    }
     let mut film = Film::new(w, h);
     let mut rays = 0;
-    for (&(x0, y0), (tile, r)) in tiles.iter().zip(&results) {
+    for (&(x0, y0), (tile, r)) in tiles.iter().zip(&films) {
         film.merge_tile(x0, y0, tile);
         rays += r;
     }
-    let samples = total * scene.settings.spp as u64;
+    let samples = film.sample_count() + film.rejected;
     (
         film,
         RenderStats {
@@ -126,8 +172,15 @@ fn radiance(
     }
 }
 
-/// Renders all samples of the pixels of one tile; returns the rays traced.
-fn render_tile(scene: &Scene, x0: u32, y0: u32, tile: &mut Film) -> u64 {
+/// Renders samples `samples` of the pixels of one tile; returns the rays
+/// traced.
+fn render_tile(
+    scene: &Scene,
+    x0: u32,
+    y0: u32,
+    samples: std::ops::Range<u32>,
+    tile: &mut Film,
+) -> u64 {
     let spp = scene.settings.spp;
     let seed = scene.settings.seed;
     let width = scene.camera.width as u64;
@@ -138,7 +191,7 @@ fn render_tile(scene: &Scene, x0: u32, y0: u32, tile: &mut Film) -> u64 {
         for tx in 0..tile.width {
             let (x, y) = (x0 + tx, y0 + ty);
             let pixel = y as u64 * width + x as u64;
-            for s in 0..spp {
+            for s in samples.clone() {
                 let mut sampler =
                     PixelSampler::new(seed, pixel, s, spp).with_kind(scene.settings.sampler);
                 let film_point = Vec2::new(x as f32, y as f32) + sampler.pixel_offset();
@@ -221,6 +274,41 @@ mod tests {
             "{} vs {}",
             mean(&one),
             mean(&rgb)
+        );
+    }
+
+    #[test]
+    fn a_stopped_render_keeps_the_samples_taken_and_a_full_one_all() {
+        let mut scene = default_scene().unwrap();
+        scene.camera = scene.camera.with_resolution(64, 32).unwrap();
+        scene.settings.spp = 40; // passes of 3 samples
+        let (full, stats) = render(&scene, &|_, _| {});
+        assert_eq!(stats.samples, 64 * 32 * 40);
+        // Stop after a few tiles: fewer samples, every pixel still finite.
+        let calls = AtomicU64::new(0);
+        let stop = Stop {
+            time_limit: None,
+            interrupted: &|| calls.fetch_add(1, Ordering::Relaxed) > 5,
+        };
+        let (part, stats) = render_progressive(&scene, Part::WHOLE, stop, &|_, _| {});
+        assert!(
+            stats.samples > 0 && stats.samples < 64 * 32 * 40,
+            "{}",
+            stats.samples
+        );
+        assert_eq!(part.sample_count(), stats.samples);
+        assert!(part.pixels().iter().all(|p| p.is_finite()));
+        assert_ne!(part.pixels(), full.pixels());
+        // Stopped before anything: no samples at all.
+        let never = Stop {
+            time_limit: Some(Duration::ZERO),
+            interrupted: &|| false,
+        };
+        assert_eq!(
+            render_progressive(&scene, Part::WHOLE, never, &|_, _| {})
+                .1
+                .samples,
+            0
         );
     }
 
