@@ -9,7 +9,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use crate::BadInput;
 use illum::film::{self, OutputOptions};
 use illum::raster::{Interpolation, ShadingMode};
-use illum::render::{Part, Stop};
+use illum::render::{Part, Progressive, Stop};
 use illum::sampling::SamplerKind;
 use illum::scene::{self, MAX_SPP, RendererKind, Scene};
 use std::time::Duration;
@@ -50,6 +50,17 @@ pub struct Args {
     /// image of the samples taken (Ctrl-C does the same at any time).
     #[arg(long, value_name = "SECONDS", value_parser = parse_seconds)]
     time_limit: Option<f64>,
+    /// Save the exact accumulation to FILE.exr every --checkpoint-interval
+    /// seconds and at the end (also after Ctrl-C or --time-limit), for --resume.
+    #[arg(long, value_name = "FILE.exr")]
+    checkpoint: Option<PathBuf>,
+    /// Seconds between checkpoints.
+    #[arg(long, value_name = "SECONDS", default_value_t = 60.0, value_parser = parse_seconds)]
+    checkpoint_interval: f64,
+    /// Continue the render saved in FILE.exr by --checkpoint (same scene,
+    /// spp, seed and part): the result has the bits of an uninterrupted render.
+    #[arg(long, value_name = "FILE.exr")]
+    resume: Option<PathBuf>,
     /// Random numbers: independent or sobol (overrides [render] sampler).
     #[arg(long, value_name = "NAME")]
     sampler: Option<String>,
@@ -226,11 +237,51 @@ fn render(args: &Args) -> Result<()> {
         time_limit: args.time_limit.map(Duration::from_secs_f64),
         interrupted: &crate::interrupt::requested,
     };
+    // What a checkpoint belongs to; a resume must match it.
+    let identity = format!(
+        "illum checkpoint spp={} seed={} part={}/{} res={w}x{h}",
+        scene.settings.spp, scene.settings.seed, part.index, part.count
+    );
+    let resume = match &args.resume {
+        Some(path) => {
+            let (film, found) = film::read_checkpoint(path).map_err(BadInput)?;
+            if found != identity {
+                return Err(BadInput(format!(
+                    "{}: a checkpoint of another render (`{found}`, this one is `{identity}`)",
+                    path.display()
+                ))
+                .into());
+            }
+            Some(film)
+        }
+        None => None,
+    };
+    let save = |film: &film::Film| {
+        if let Some(path) = &args.checkpoint
+            && let Err(e) = film::write_checkpoint(film, path, &identity)
+        {
+            eprintln!("warning: {e}");
+        }
+    };
+    let options = Progressive {
+        part,
+        stop,
+        resume: resume.as_ref(),
+        checkpoint: args.checkpoint.as_ref().map(|_| {
+            (
+                Duration::from_secs_f64(args.checkpoint_interval),
+                &save as _,
+            )
+        }),
+    };
     crate::interrupt::install();
-    let (film, stats) = illum::render::render_progressive(&scene, part, stop, &|done, total| {
+    let (film, stats) = illum::render::render_progressive(&scene, &options, &|done, total| {
         bar.set_length(total);
         bar.set_position(done);
     });
+    if let Some(path) = &args.checkpoint {
+        film::write_checkpoint(&film, path, &identity).map_err(BadInput)?;
+    }
     bar.finish_and_clear();
 
     match args.tile {

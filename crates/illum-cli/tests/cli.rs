@@ -768,3 +768,47 @@ fn parts_rendered_by_separate_processes_merge_to_the_same_bits() {
     let o = illum(&["render", "--tile", "3/3", "-o", "x.exr"], &dir);
     assert_eq!(o.status.code(), Some(2));
 }
+
+#[test]
+fn a_resumed_checkpoint_gives_the_bits_of_an_uninterrupted_render() {
+    let dir = workdir("resume");
+    let run = |a: &[&str]| {
+        let o = illum(a, &dir);
+        assert!(o.status.success(), "{}", stderr(&o));
+    };
+    let common = ["render", "--res", "48x40", "--spp", "40"];
+    run(&[&common[..], &["-o", "full.exr"]].concat());
+    // Stopped almost at once (whatever was done is in the checkpoint) ...
+    run(&[
+        &common[..],
+        &[
+            "--time-limit",
+            "0.001",
+            "--checkpoint",
+            "ck.exr",
+            "-o",
+            "a.exr",
+        ],
+    ]
+    .concat());
+    // ... and resumed to the end.
+    run(&[&common[..], &["--resume", "ck.exr", "-o", "b.exr"]].concat());
+    let bits = |f: &str| {
+        let img = illum::film::read_image(&dir.join(f)).unwrap();
+        img.pixels
+            .iter()
+            .flatten()
+            .map(|v| v.to_bits())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(bits("b.exr"), bits("full.exr"));
+    // A checkpoint of another render is refused.
+    let o = illum(
+        &[
+            "render", "--res", "48x40", "--spp", "8", "--resume", "ck.exr", "-o", "c.exr",
+        ],
+        &dir,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("another render"), "{}", stderr(&o));
+}

@@ -90,7 +90,38 @@ pub fn render_part(
     part: Part,
     progress: &(dyn Fn(u64, u64) + Sync),
 ) -> (Film, RenderStats) {
-    render_progressive(scene, part, Stop::NEVER, progress)
+    let options = Progressive {
+        part,
+        ..Progressive::default()
+    };
+    render_progressive(scene, &options, progress)
+}
+
+/// How a progressive render runs.
+#[derive(Clone, Copy)]
+pub struct Progressive<'a> {
+    pub part: Part,
+    pub stop: Stop<'a>,
+    /// Continue this accumulation (from a checkpoint of the same scene,
+    /// spp and seed): each pixel goes on from the samples it has taken.
+    pub resume: Option<&'a Film>,
+    /// Called with the accumulation so far after a pass, at most once per
+    /// interval (for checkpoints).
+    pub checkpoint: Option<(Duration, &'a Save<'a>)>,
+}
+
+/// What receives a checkpoint's film.
+pub type Save<'a> = dyn Fn(&Film) + Sync + 'a;
+
+impl Default for Progressive<'_> {
+    fn default() -> Self {
+        Self {
+            part: Part::WHOLE,
+            stop: Stop::NEVER,
+            resume: None,
+            checkpoint: None,
+        }
+    }
 }
 
 /// Renders the rows of `part` in passes of samples (every pixel's samples
@@ -100,10 +131,10 @@ pub fn render_part(
 /// stats count the samples taken. `progress(done, total)` counts samples.
 pub fn render_progressive(
     scene: &Scene,
-    part: Part,
-    stop: Stop,
+    options: &Progressive,
     progress: &(dyn Fn(u64, u64) + Sync),
 ) -> (Film, RenderStats) {
+    let (part, stop) = (options.part, options.stop);
     if scene.settings.renderer == RendererKind::Raster {
         return crate::raster::render(scene);
     }
@@ -116,11 +147,27 @@ pub fn render_progressive(
         .collect();
     let spp = scene.settings.spp;
     let total = w as u64 * (y1 - y0) as u64 * spp as u64;
-    let done = AtomicU64::new(0);
     let mut films: Vec<(Film, u64)> = tiles
         .iter()
-        .map(|&(x0, y0)| (Film::new(TILE.min(w - x0), TILE.min(h - y0)), 0))
+        .map(|&(x0, y0)| {
+            let (tw, th) = (TILE.min(w - x0), TILE.min(h - y0));
+            let film = match options.resume {
+                Some(r) => r.crop(x0, y0, tw, th),
+                None => Film::new(tw, th),
+            };
+            (film, 0)
+        })
         .collect();
+    let taken = |films: &[(Film, u64)]| -> u64 { films.iter().map(|(f, _)| f.taken_total()).sum() };
+    let done = AtomicU64::new(taken(&films));
+    let mut last_checkpoint = Instant::now();
+    let assemble = |films: &[(Film, u64)]| {
+        let mut film = Film::new(w, h);
+        for (&(x0, y0), (tile, _)) in tiles.iter().zip(films) {
+            film.merge_tile(x0, y0, tile);
+        }
+        film
+    };
     // Passes of at most 16 samples per pixel: a stop waits at most for the
     // tiles in progress of one pass.
     let pass = spp.div_ceil(16).clamp(1, 16);
@@ -134,19 +181,22 @@ pub fn render_progressive(
                 if stop.now(start) {
                     return;
                 }
-                *rays += render_tile(scene, x0, y0, s0..s1, tile);
-                let n = tile.width as u64 * tile.height as u64 * (s1 - s0) as u64;
+                let (r, n) = render_tile(scene, x0, y0, s0..s1, tile);
+                *rays += r;
                 progress(done.fetch_add(n, Ordering::Relaxed) + n, total);
             });
         s0 = s1;
+        if let Some((interval, save)) = options.checkpoint
+            && s0 < spp
+            && last_checkpoint.elapsed() >= interval
+        {
+            save(&assemble(&films));
+            last_checkpoint = Instant::now();
+        }
     }
-    let mut film = Film::new(w, h);
-    let mut rays = 0;
-    for (&(x0, y0), (tile, r)) in tiles.iter().zip(&films) {
-        film.merge_tile(x0, y0, tile);
-        rays += r;
-    }
-    let samples = film.sample_count() + film.rejected;
+    let film = assemble(&films);
+    let rays = films.iter().map(|(_, r)| r).sum();
+    let samples = taken(&films);
     (
         film,
         RenderStats {
@@ -172,26 +222,30 @@ fn radiance(
     }
 }
 
-/// Renders samples `samples` of the pixels of one tile; returns the rays
-/// traced.
+/// Renders samples `samples` of the pixels of one tile (each pixel from the
+/// samples it has already taken on); returns the rays traced and the
+/// samples taken.
 fn render_tile(
     scene: &Scene,
     x0: u32,
     y0: u32,
     samples: std::ops::Range<u32>,
     tile: &mut Film,
-) -> u64 {
+) -> (u64, u64) {
     let spp = scene.settings.spp;
     let seed = scene.settings.seed;
     let width = scene.camera.width as u64;
     let mut rays = RayCount::default();
+    let mut taken = 0;
     let rgb = Shading::of(scene);
     let mut spectral = SpectralScene::default();
     for ty in 0..tile.height {
         for tx in 0..tile.width {
             let (x, y) = (x0 + tx, y0 + ty);
             let pixel = y as u64 * width + x as u64;
-            for s in samples.clone() {
+            let first = samples.start.max(tile.taken(tx, ty));
+            taken += samples.end.saturating_sub(first) as u64;
+            for s in first..samples.end {
                 let mut sampler =
                     PixelSampler::new(seed, pixel, s, spp).with_kind(scene.settings.sampler);
                 let film_point = Vec2::new(x as f32, y as f32) + sampler.pixel_offset();
@@ -208,7 +262,7 @@ fn render_tile(
             }
         }
     }
-    rays.0
+    (rays.0, taken)
 }
 
 #[cfg(test)]
@@ -290,7 +344,11 @@ mod tests {
             time_limit: None,
             interrupted: &|| calls.fetch_add(1, Ordering::Relaxed) > 5,
         };
-        let (part, stats) = render_progressive(&scene, Part::WHOLE, stop, &|_, _| {});
+        let options = Progressive {
+            stop,
+            ..Progressive::default()
+        };
+        let (part, stats) = render_progressive(&scene, &options, &|_, _| {});
         assert!(
             stats.samples > 0 && stats.samples < 64 * 32 * 40,
             "{}",
@@ -304,12 +362,22 @@ mod tests {
             time_limit: Some(Duration::ZERO),
             interrupted: &|| false,
         };
+        let options = Progressive {
+            stop: never,
+            ..Progressive::default()
+        };
         assert_eq!(
-            render_progressive(&scene, Part::WHOLE, never, &|_, _| {})
-                .1
-                .samples,
+            render_progressive(&scene, &options, &|_, _| {}).1.samples,
             0
         );
+        // Resumed from the stopped render: the bits of the uninterrupted one.
+        let resumed = Progressive {
+            resume: Some(&part),
+            ..Progressive::default()
+        };
+        let (done, stats) = render_progressive(&scene, &resumed, &|_, _| {});
+        assert_eq!(stats.samples, 64 * 32 * 40);
+        assert_eq!(done, full, "resumed = uninterrupted, bit for bit");
     }
 
     #[test]

@@ -4,8 +4,11 @@
 //! Samples that are not finite (NaN or ±∞) are never accumulated; they are
 //! counted instead, so no image ever holds a NaN or infinite pixel.
 
+mod checkpoint;
 mod read;
 mod write;
+
+pub use checkpoint::{read_checkpoint, write_checkpoint};
 
 pub use read::{Image, decode_exr, decode_image, decode_pfm, read_image};
 pub use write::{OutputOptions, PART_PREFIX, encode_8bit, write, write_part};
@@ -19,6 +22,9 @@ pub struct Film {
     pub height: u32,
     sum: Vec<[f64; 3]>,
     count: Vec<u32>,
+    /// Samples taken per pixel, rejected ones included (where a resumed
+    /// render goes on).
+    taken: Vec<u32>,
     /// Samples rejected because they were not finite.
     pub rejected: u64,
 }
@@ -31,6 +37,7 @@ impl Film {
             height,
             sum: vec![[0.0; 3]; n],
             count: vec![0; n],
+            taken: vec![0; n],
             rejected: 0,
         }
     }
@@ -41,11 +48,12 @@ impl Film {
 
     /// Adds one sample to pixel (x, y); a non-finite sample is rejected.
     pub fn add_sample(&mut self, x: u32, y: u32, l: Rgb) {
+        let i = self.index(x, y);
+        self.taken[i] += 1;
         if !l.is_finite() {
             self.rejected += 1;
             return;
         }
-        let i = self.index(x, y);
         for (s, v) in self.sum[i].iter_mut().zip(l.to_array()) {
             *s += v as f64;
         }
@@ -87,9 +95,35 @@ impl Film {
                     self.sum[i][c] += tile.sum[j][c];
                 }
                 self.count[i] += tile.count[j];
+                self.taken[i] += tile.taken[j];
             }
         }
         self.rejected += tile.rejected;
+    }
+
+    /// The `width × height` region of this film at (x0, y0), as a film.
+    pub fn crop(&self, x0: u32, y0: u32, width: u32, height: u32) -> Film {
+        let mut out = Film::new(width, height);
+        for y in 0..height {
+            for x in 0..width {
+                let (i, j) = (out.index(x, y), self.index(x0 + x, y0 + y));
+                out.sum[i] = self.sum[j];
+                out.count[i] = self.count[j];
+                out.taken[i] = self.taken[j];
+                out.rejected += (self.taken[j] - self.count[j]) as u64;
+            }
+        }
+        out
+    }
+
+    /// All samples taken, rejected ones included.
+    pub fn taken_total(&self) -> u64 {
+        self.taken.iter().map(|&t| t as u64).sum()
+    }
+
+    /// The samples taken at pixel (x, y), rejected ones included.
+    pub fn taken(&self, x: u32, y: u32) -> u32 {
+        self.taken[self.index(x, y)]
     }
 
     /// The total number of accumulated samples.

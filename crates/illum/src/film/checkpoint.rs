@@ -1,0 +1,143 @@
+//! Checkpoints: the exact state of a film in an OpenEXR file, so that a
+//! render can be resumed with the bits it would have had uninterrupted.
+//!
+//! Besides the viewable means R, G, B, the file holds each pixel's f64 sums
+//! as three f32 channels each (hi + mid + lo = the sum exactly: hi is the
+//! sum rounded to f32, mid the rest rounded, lo the rest of that, which
+//! fits), the sample count and the samples taken (exact in f32 below 2^24),
+//! and in its layer name the render's identity (spp, seed), checked on
+//! resume.
+
+use std::path::Path;
+
+use exr::prelude::*;
+
+use super::Film;
+
+const SUM: [&str; 9] = [
+    "sum.R.0", "sum.R.1", "sum.R.2", "sum.G.0", "sum.G.1", "sum.G.2", "sum.B.0", "sum.B.1",
+    "sum.B.2",
+];
+
+/// Writes `film` with `identity` to `path` (.exr).
+pub fn write_checkpoint(
+    film: &Film,
+    path: &Path,
+    identity: &str,
+) -> std::result::Result<(), String> {
+    let n = film.sum.len();
+    let means = film.pixels();
+    let mut channels: Vec<AnyChannel<FlatSamples>> = Vec::new();
+    for (c, name) in ["R", "G", "B"].iter().enumerate() {
+        let v = means.iter().map(|m| m.to_array()[c]).collect();
+        channels.push(AnyChannel::new(*name, FlatSamples::F32(v)));
+    }
+    let mut parts = vec![vec![0f32; n]; 9];
+    for (i, s) in film.sum.iter().enumerate() {
+        for c in 0..3 {
+            let hi = s[c] as f32;
+            let r1 = s[c] - hi as f64;
+            let mid = r1 as f32;
+            let lo = (r1 - mid as f64) as f32;
+            parts[3 * c][i] = hi;
+            parts[3 * c + 1][i] = mid;
+            parts[3 * c + 2][i] = lo;
+        }
+    }
+    for (name, v) in SUM.iter().zip(parts) {
+        channels.push(AnyChannel::new(*name, FlatSamples::F32(v)));
+    }
+    let counts = |v: &[u32]| FlatSamples::F32(v.iter().map(|&c| c as f32).collect());
+    channels.push(AnyChannel::new("count", counts(&film.count)));
+    channels.push(AnyChannel::new("taken", counts(&film.taken)));
+    let layer = Layer::new(
+        (film.width as usize, film.height as usize),
+        LayerAttributes::named(identity),
+        Encoding::FAST_LOSSLESS,
+        AnyChannels::sort(channels.into()),
+    );
+    Image::from_layer(layer)
+        .write()
+        .to_file(path)
+        .map_err(|e| format!("{}: cannot write the checkpoint: {e}", path.display()))
+}
+
+/// Reads a checkpoint: the film and the identity it was written with.
+pub fn read_checkpoint(path: &Path) -> std::result::Result<(Film, String), String> {
+    let bad = |m: String| format!("{}: {m}", path.display());
+    let image = read()
+        .no_deep_data()
+        .largest_resolution_level()
+        .all_channels()
+        .first_valid_layer()
+        .all_attributes()
+        .from_file(path)
+        .map_err(|e| bad(format!("cannot read the checkpoint: {e}")))?;
+    let layer = &image.layer_data;
+    let identity = layer
+        .attributes
+        .layer_name
+        .as_ref()
+        .map(|t| t.to_string())
+        .ok_or_else(|| bad("not a checkpoint (no identity)".into()))?;
+    let channel = |name: &str| -> std::result::Result<Vec<f32>, String> {
+        let c = layer
+            .channel_data
+            .list
+            .iter()
+            .find(|c| c.name.to_string() == name)
+            .ok_or_else(|| bad(format!("not a checkpoint (no channel {name})")))?;
+        match &c.sample_data {
+            FlatSamples::F32(v) => Ok(v.clone()),
+            _ => Err(bad(format!("channel {name} is not 32-bit float"))),
+        }
+    };
+    let (w, h) = (layer.size.width() as u32, layer.size.height() as u32);
+    let mut film = Film::new(w, h);
+    let sums: Vec<Vec<f32>> = SUM
+        .iter()
+        .map(|n| channel(n))
+        .collect::<std::result::Result<_, _>>()?;
+    for (i, sum) in film.sum.iter_mut().enumerate() {
+        for (c, s) in sum.iter_mut().enumerate() {
+            *s = sums[3 * c][i] as f64 + sums[3 * c + 1][i] as f64 + sums[3 * c + 2][i] as f64;
+        }
+    }
+    let (count, taken) = (channel("count")?, channel("taken")?);
+    for i in 0..film.sum.len() {
+        film.count[i] = count[i] as u32;
+        film.taken[i] = taken[i] as u32;
+        if film.count[i] > film.taken[i] {
+            return Err(bad("inconsistent sample counts".into()));
+        }
+        film.rejected += (film.taken[i] - film.count[i]) as u64;
+    }
+    Ok((film, identity))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::spectrum::Rgb;
+    use crate::test_support::Rng;
+
+    #[test]
+    fn a_checkpoint_holds_the_film_exactly() {
+        let mut film = Film::new(5, 3);
+        let mut rng = Rng::new(4);
+        for k in 0..200u32 {
+            let v = Rgb::new(rng.range(0.0, 100.0), rng.f32() * 1e-3, rng.range(0.0, 1e4));
+            film.add_sample(
+                k % 5,
+                (k / 5) % 3,
+                if k == 17 { Rgb::gray(f32::NAN) } else { v },
+            );
+        }
+        let path = std::env::temp_dir().join(format!("illum-ck-{}.exr", std::process::id()));
+        write_checkpoint(&film, &path, "illum checkpoint spp=4 seed=1").unwrap();
+        let (back, identity) = read_checkpoint(&path).unwrap();
+        std::fs::remove_file(&path).unwrap();
+        assert_eq!(identity, "illum checkpoint spp=4 seed=1");
+        assert_eq!(back, film, "sums, counts and samples taken, bit for bit");
+    }
+}
