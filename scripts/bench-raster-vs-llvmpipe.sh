@@ -61,20 +61,11 @@ mesh_args() { # MESH -> "RINGS SEGMENTS"
 
 mkdir -p "$OUT"
 ln -sfn "$(basename "$OUT")" "$(dirname "$OUT")/latest" 2>/dev/null || true
-{
-  echo "date: $(date -u '+%Y-%m-%d %H:%M:%S UTC')"
-  echo "commit: $(git log --oneline -1 2>/dev/null | cut -c1-100 || echo "?")"
-  echo "uncommitted: $(git status --porcelain -- crates 2>/dev/null | grep -c . || true) files under crates/"
-  echo "illum: $ILLUM, mtime $(date -u -r "$ILLUM" '+%Y-%m-%d %H:%M:%S UTC'), sha256 $(sha256sum "$ILLUM" | cut -c1-16)"
-  echo "cpu: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) CPUs"
-  echo "rounds: $K, frames: $F, resolution: ${W}x${H}"
-  echo "meshes: $MESHES; modes: $MODES; threads: $THREADS"
-} > "$OUT/meta.txt"
-cat "$OUT/meta.txt" >&2
-# Run a copy, so that a rebuild during a long run does not mix two binaries.
-cp "$ILLUM" "$OUT/illum.snapshot"
-trap 'rm -f "$OUT/illum.snapshot"' EXIT
-ILLUM="$OUT/illum.snapshot"
+source scripts/illum-snapshot.sh
+snapshot_illum "$OUT" \
+  "cpu: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) CPUs" \
+  "rounds: $K, frames: $F, resolution: ${W}x${H}" \
+  "meshes: $MESHES; modes: $MODES; threads: $THREADS"
 
 run_peer() { # MESH MODE T ROUND
   set -- "$1" "$2" "$3" "$4" $(mesh_args "$1")

@@ -37,17 +37,8 @@ if [ -z "${ILLUM:-}" ]; then
   ILLUM=target/release/illum
 fi
 mkdir -p "$OUT"
-{
-  echo "date: $(date -u '+%Y-%m-%d %H:%M:%S UTC')"
-  echo "commit: $(git log --oneline -1 2>/dev/null | cut -c1-100 || echo "?")"
-  echo "uncommitted: $(git status --porcelain -- crates 2>/dev/null | grep -c . || true) files under crates/"
-  echo "illum: $ILLUM, mtime $(date -u -r "$ILLUM" '+%Y-%m-%d %H:%M:%S UTC'), sha256 $(sha256sum "$ILLUM" | cut -c1-16)"
-} > "$OUT/meta.txt"
-cat "$OUT/meta.txt" >&2
-# Run a copy, so that a rebuild meanwhile does not mix two binaries.
-cp "$ILLUM" "$OUT/illum.snapshot"
-trap 'rm -f "$OUT/illum.snapshot"' EXIT
-ILLUM="$OUT/illum.snapshot"
+source scripts/illum-snapshot.sh
+snapshot_illum "$OUT"
 
 cmp_row() { # LABEL A B TAG
   "$PEER_PY" scripts/compare-png.py "$2" "$3" --diff "$OUT/diff-$4.png" > "$OUT/compare-$4.txt"

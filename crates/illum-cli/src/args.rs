@@ -26,12 +26,19 @@ pub fn parse_names<T>(
     }
     given
         .iter()
-        .map(|g| {
-            from_name(g)
-                .map(Some)
-                .ok_or_else(|| format!("--{flag} {g}: expected one of: {}", names.join(", ")))
-        })
+        .map(|g| parse_name(flag, g, from_name, names).map(Some))
         .collect()
+}
+
+/// The value of the name given with `--flag`, one of `names`.
+pub fn parse_name<T>(
+    flag: &str,
+    given: &str,
+    from_name: fn(&str) -> Option<T>,
+    names: &[&str],
+) -> Result<T, String> {
+    from_name(given)
+        .ok_or_else(|| format!("--{flag} {given}: expected one of: {}", names.join(", ")))
 }
 
 /// `x,y,z`: three finite numbers.

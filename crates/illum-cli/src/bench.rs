@@ -140,14 +140,12 @@ fn bench_raster(args: RasterArgs) -> Result<()> {
         return Err(BadInput("--frames must be at least 1".into()).into());
     }
     let pool = pool(args.threads.unwrap_or(0))?;
+    // As the peer: its shader clamps vertex colours, and it has no shadows.
     let settings = RasterSettings {
         shading,
-        interpolation: scene.settings.interpolation,
-        cull_backfaces: scene.settings.cull_backfaces,
-        spp: scene.settings.spp,
-        background: scene.settings.background,
         clamp_vertex_colours: true,
         shadow_map_size: 0,
+        ..RasterSettings::of(&scene.settings)
     };
     let mut r = Rasterizer::new(&scene, settings, rings, segments);
     let (w, h) = (scene.camera.width, scene.camera.height);

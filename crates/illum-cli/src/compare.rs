@@ -187,61 +187,70 @@ fn variants(base: &Scene, args: &Args) -> Result<Vec<Variant>> {
     {
         return Ok(Vec::new());
     }
-    let mut out = Vec::new();
-    let mut combinations = Vec::new();
-    for r in &renderers {
-        for s in &shadings {
-            for i in &interpolations {
-                for sh in &shadows {
-                    for d in &depths {
-                        combinations.push((r, s, i, sh, d));
-                    }
-                }
+    // Every combination of the lists, the first list outermost.
+    let mut out = vec![(base.clone(), Vec::new())];
+    out = expand(out, &renderers, |scene, r| {
+        scene.settings.renderer = r;
+        Ok(RendererKind::NAMES[r as usize].to_string())
+    })?;
+    out = expand(out, &shadings, |scene, s| {
+        scene.settings.shading = s;
+        Ok(format!("{} shading", s.name()))
+    })?;
+    out = expand(out, &interpolations, |scene, i| {
+        scene.settings.interpolation = i;
+        Ok(format!(
+            "{} interpolation",
+            Interpolation::NAMES[i as usize]
+        ))
+    })?;
+    out = expand(out, &shadows, |scene, on| {
+        scene.settings.shadows = on;
+        Ok(if on { "shadow maps" } else { "no shadows" }.to_string())
+    })?;
+    out = expand(out, &depths, |scene, d| {
+        scene.settings.max_depth = d;
+        Ok(format!("max_depth {d}"))
+    })?;
+    out = expand(out, &models, |scene, m| {
+        replace_models(scene, m)?;
+        Ok(m.to_string())
+    })?;
+    // The rasterizer's options imply the rasterizer.
+    let raster_options =
+        !(args.shading.is_empty() && args.interpolation.is_empty() && args.shadows.is_empty());
+    Ok(out
+        .into_iter()
+        .map(|(mut scene, label)| {
+            if args.renderer.is_empty() && raster_options {
+                scene.settings.renderer = RendererKind::Raster;
             }
-        }
-    }
-    for (r, s, i, sh, d) in combinations {
-        {
-            for m in &models {
-                let mut scene = base.clone();
-                let mut label = Vec::new();
-                if let Some(r) = r {
-                    scene.settings.renderer = *r;
-                    label.push(RendererKind::NAMES[*r as usize].to_string());
-                } else if s.is_some() || i.is_some() || sh.is_some() {
-                    scene.settings.renderer = RendererKind::Raster;
-                }
-                if let Some(d) = d {
-                    scene.settings.max_depth = *d;
-                    label.push(format!("max_depth {d}"));
-                }
-                if let Some(sh) = sh {
-                    scene.settings.shadows = *sh;
-                    label.push(if *sh { "shadow maps" } else { "no shadows" }.to_string());
-                }
-                if let Some(s) = s {
-                    scene.settings.shading = *s;
-                    label.push(format!("{} shading", s.name()));
-                }
-                if let Some(i) = i {
-                    scene.settings.interpolation = *i;
-                    label.push(format!(
-                        "{} interpolation",
-                        Interpolation::NAMES[*i as usize]
-                    ));
-                }
-                if let Some(m) = m {
-                    replace_models(&mut scene, m)?;
-                    label.push(m.to_string());
-                }
-                if scene.settings.renderer == RendererKind::Raster {
-                    scene.settings.spectral = false;
-                }
-                out.push(Variant {
-                    label: label.join(" · "),
-                    scene,
-                });
+            if scene.settings.renderer == RendererKind::Raster {
+                scene.settings.spectral = false;
             }
+            Variant {
+                label: label.join(" · "),
+                scene,
+            }
+        })
+        .collect())
+}
+
+/// Each panel of `panels` once for every option (`None`: as it is), the
+/// option applied by `apply`, which names it for the label.
+fn expand<T: Copy>(
+    panels: Vec<(Scene, Vec<String>)>,
+    options: &[Option<T>],
+    apply: impl Fn(&mut Scene, T) -> Result<String>,
+) -> Result<Vec<(Scene, Vec<String>)>> {
+    let mut out = Vec::with_capacity(panels.len() * options.len());
+    for (scene, label) in &panels {
+        for option in options {
+            let (mut scene, mut label) = (scene.clone(), label.clone());
+            if let Some(v) = option {
+                label.push(apply(&mut scene, *v)?);
+            }
+            out.push((scene, label));
         }
     }
     Ok(out)

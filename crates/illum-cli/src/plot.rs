@@ -17,11 +17,7 @@ pub fn save(svg: &str, path: &Path) -> Result<()> {
 
 /// [`save`] with the PNG rasterized at `scale` times the SVG's size.
 pub fn save_at(svg: &str, path: &Path, scale: f32) -> Result<()> {
-    let ext = path
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase);
-    match ext.as_deref() {
+    match illum::film::extension(path).as_deref() {
         Some("svg") => {
             std::fs::write(path, svg).with_context(|| format!("cannot write {}", path.display()))?
         }

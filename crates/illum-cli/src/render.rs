@@ -7,6 +7,7 @@ use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::BadInput;
+use crate::args::parse_name;
 use illum::film::{self, OutputOptions};
 use illum::raster::{Interpolation, ShadingMode};
 use illum::render::{Part, Progressive, Stop};
@@ -132,27 +133,29 @@ fn apply_overrides(scene: &mut Scene, args: &Args) -> Result<()> {
     if args.spectral {
         scene.settings.spectral = true;
     }
-    let named = |flag: &str, value: &str, names: &[&str]| {
-        BadInput(format!(
-            "--{flag} {value}: expected one of: {}",
-            names.join(", ")
-        ))
-    };
     if let Some(r) = &args.renderer {
         scene.settings.renderer =
-            RendererKind::from_name(r).ok_or_else(|| named("renderer", r, RendererKind::NAMES))?;
+            parse_name("renderer", r, RendererKind::from_name, RendererKind::NAMES)
+                .map_err(BadInput)?;
     }
     if let Some(s) = &args.sampler {
         scene.settings.sampler =
-            SamplerKind::from_name(s).ok_or_else(|| named("sampler", s, SamplerKind::NAMES))?;
+            parse_name("sampler", s, SamplerKind::from_name, SamplerKind::NAMES)
+                .map_err(BadInput)?;
     }
     if let Some(s) = &args.shading {
         scene.settings.shading =
-            ShadingMode::from_name(s).ok_or_else(|| named("shading", s, ShadingMode::NAMES))?;
+            parse_name("shading", s, ShadingMode::from_name, ShadingMode::NAMES)
+                .map_err(BadInput)?;
     }
     if let Some(i) = &args.interpolation {
-        scene.settings.interpolation = Interpolation::from_name(i)
-            .ok_or_else(|| named("interpolation", i, Interpolation::NAMES))?;
+        scene.settings.interpolation = parse_name(
+            "interpolation",
+            i,
+            Interpolation::from_name,
+            Interpolation::NAMES,
+        )
+        .map_err(BadInput)?;
     }
     if scene.settings.spectral && scene.settings.renderer == RendererKind::Raster {
         return Err(BadInput(
@@ -220,11 +223,7 @@ fn render(args: &Args) -> Result<()> {
         if scene.settings.renderer == RendererKind::Raster {
             return Err(BadInput("--tile: the rasterizer renders whole images".into()).into());
         }
-        let exr = out
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase);
-        if exr.as_deref() != Some("exr") {
+        if film::extension(&out).as_deref() != Some("exr") {
             return Err(BadInput(format!(
                 "{}: with --tile the output must be an .exr (for illum merge)",
                 out.display()

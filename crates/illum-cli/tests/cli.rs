@@ -752,14 +752,7 @@ fn parts_rendered_by_separate_processes_merge_to_the_same_bits() {
         &dir,
     );
     assert!(o.status.success(), "{}", stderr(&o));
-    let bits = |f: &str| {
-        let img = illum::film::read_image(&dir.join(f)).unwrap();
-        img.pixels
-            .iter()
-            .flatten()
-            .map(|v| v.to_bits())
-            .collect::<Vec<_>>()
-    };
+    let bits = |f: &str| exr_bits(&dir.join(f));
     assert_eq!(bits("merged.exr"), bits("whole.exr"));
     // A missing part and a part given twice are errors.
     let o = illum(&["merge", "part0.exr", "part1.exr", "-o", "m.exr"], &dir);
@@ -793,14 +786,7 @@ fn a_resumed_checkpoint_gives_the_bits_of_an_uninterrupted_render() {
     .concat());
     // ... and resumed to the end.
     run(&[&common[..], &["--resume", "ck.exr", "-o", "b.exr"]].concat());
-    let bits = |f: &str| {
-        let img = illum::film::read_image(&dir.join(f)).unwrap();
-        img.pixels
-            .iter()
-            .flatten()
-            .map(|v| v.to_bits())
-            .collect::<Vec<_>>()
-    };
+    let bits = |f: &str| exr_bits(&dir.join(f));
     assert_eq!(bits("b.exr"), bits("full.exr"));
     // A checkpoint of another render is refused.
     let o = illum(
@@ -811,4 +797,10 @@ fn a_resumed_checkpoint_gives_the_bits_of_an_uninterrupted_render() {
     );
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("another render"), "{}", stderr(&o));
+}
+
+/// The bits of every pixel value of an EXR file.
+fn exr_bits(path: &Path) -> Vec<u32> {
+    let img = illum::film::read_image(path).unwrap();
+    img.pixels.iter().flatten().map(|v| v.to_bits()).collect()
 }

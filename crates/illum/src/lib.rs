@@ -33,6 +33,7 @@ pub mod scene;
 pub mod shade;
 pub mod spectral;
 pub mod spectrum;
+pub mod stats;
 pub mod trace;
 
 #[cfg(test)]

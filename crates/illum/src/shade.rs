@@ -63,19 +63,17 @@ const SHADOW_END: f32 = 1.0 - 1e-4;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct RayCount(pub u64);
 
-/// Whether the point `it` sees the light `distance` away along the unit
+/// Whether `surface` sees the light `distance` away along the unit
 /// direction `wi` (V = 1); `distance` may be ∞ (a light at infinity).
 pub fn visible(
     scene: &Scene,
-    it: &Interaction,
-    ng: Vec3,
+    surface: &Surface,
     wi: Vec3,
     distance: f32,
     rays: &mut RayCount,
 ) -> bool {
     rays.0 += 1;
-    let o = offset_ray_origin(it.p, it.p_error, ng);
-    !scene.occluded(&Ray::new(o, wi), distance * SHADOW_END)
+    !scene.occluded(&surface.spawn(wi), distance * SHADOW_END)
 }
 
 /// L_o towards `wo` (unit, world space, pointing away from the surface).
@@ -136,7 +134,7 @@ pub fn direct_lighting(
     let mut any_area = false;
     // V for the sample `ls` of light i.
     let visibility = |i: usize, ls: &LightSample, rays: &mut RayCount| match shading.occlusion {
-        Occlusion::Traced => visible(scene, it, surface.ng, ls.wi, ls.distance, rays),
+        Occlusion::Traced => visible(scene, surface, ls.wi, ls.distance, rays),
         Occlusion::Ignored => true,
         Occlusion::Mapped(maps) => maps[i].as_ref().is_none_or(|m| m.visible(it.p, surface.ng)),
     };

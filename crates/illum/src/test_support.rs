@@ -144,6 +144,26 @@ pub fn chi_square_z(model: &impl Brdf, wo: Vec3, samples: u64) -> f64 {
     ((stat / k).cbrt() - (1.0 - h)) / h.sqrt()
 }
 
+/// The mean red radiance the direct renderer sees along the ray from `eye`
+/// to `target` over samples 0..n of pixel 0 (seed `seed`), with its
+/// standard error.
+pub fn direct_estimate(
+    scene: &crate::scene::Scene,
+    eye: Vec3,
+    target: Vec3,
+    n: u32,
+    seed: u64,
+) -> (f64, f64) {
+    let ray = crate::geometry::Ray::new(eye, (target - eye).normalize());
+    let shading = crate::shade::Shading::of(scene);
+    let red = |i: u32| {
+        let mut sampler = crate::sampling::PixelSampler::new(seed, 0, i, n);
+        let mut rays = crate::shade::RayCount::default();
+        crate::trace::direct::radiance(scene, &shading, &ray, &mut sampler, &mut rays).r as f64
+    };
+    crate::stats::Estimate::of((0..n).map(red)).result()
+}
+
 /// The direct renderer's radiance along `ray` (first sample of pixel 0, RGB
 /// shading) and the number of rays it traced.
 pub fn trace(scene: &crate::scene::Scene, ray: &crate::geometry::Ray) -> (Spectrum, u64) {

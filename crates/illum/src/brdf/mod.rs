@@ -86,24 +86,22 @@ pub trait Brdf {
 /// f cos θ_i / pdf over `samples` draws, and the largest standard error.
 /// `seed` picks the random numbers.
 pub fn directional_albedo(model: &impl Brdf, wo: Vec3, samples: u64, seed: u64) -> ([f64; 3], f64) {
-    let (mut sum, mut sum2) = ([0.0f64; 3], [0.0f64; 3]);
+    let mut e = [crate::stats::Estimate::default(); 3];
     for i in 0..samples {
         let u = Vec2::new(
             crate::sampling::hash_to_unit(i, 0, 0, seed),
             crate::sampling::hash_to_unit(i, 0, 1, seed),
         );
-        if let Some(s) = model.sample(wo, u) {
-            for (c, v) in (s.f * (s.wi.z / s.pdf)).to_array().into_iter().enumerate() {
-                sum[c] += v as f64;
-                sum2[c] += v as f64 * v as f64;
-            }
+        // A direction the model cannot sample contributes 0.
+        let weight = model
+            .sample(wo, u)
+            .map_or(Spectrum::BLACK, |s| s.f * (s.wi.z / s.pdf));
+        for (c, v) in weight.to_array().into_iter().enumerate() {
+            e[c].add(v as f64);
         }
     }
-    let n = samples.max(1) as f64;
-    let mean = sum.map(|s| s / n);
-    let err = (0..3)
-        .map(|c| ((sum2[c] / n - mean[c] * mean[c]).max(0.0) / n).sqrt())
-        .fold(0.0, f64::max);
+    let mean = e.map(|c| c.mean());
+    let err = e.iter().map(|c| c.standard_error()).fold(0.0, f64::max);
     (mean, err)
 }
 

@@ -10,7 +10,7 @@ mod write;
 
 pub use checkpoint::{read_checkpoint, write_checkpoint};
 
-pub use read::{Image, decode_exr, decode_image, decode_pfm, read_image};
+pub use read::{Image, decode_exr, decode_image, decode_pfm, extension, read_image};
 pub use write::{OutputOptions, PART_PREFIX, encode_8bit, write, write_part};
 
 use crate::spectrum::Rgb;

@@ -19,13 +19,16 @@ pub fn read_image(path: &Path) -> Result<Image, String> {
     decode_image(&bytes, path).map_err(|e| format!("{}: {e}", path.display()))
 }
 
+/// A file's extension in lower case, which names its image format.
+pub fn extension(path: &Path) -> Option<String> {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+}
+
 /// Decodes the bytes of an image whose format `name`'s extension gives.
 pub fn decode_image(bytes: &[u8], name: &Path) -> Result<Image, String> {
-    let ext = name
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase);
-    match ext.as_deref() {
+    match extension(name).as_deref() {
         Some("exr") => decode_exr(bytes),
         Some("pfm") => decode_pfm(bytes),
         _ => Err("unknown image format; the extension must be .exr or .pfm".into()),

@@ -11,6 +11,7 @@ use std::io::Write;
 use std::path::Path;
 
 use super::Film;
+use super::read::extension;
 use crate::error::{Error, Result};
 use crate::sampling::hash_to_unit;
 use crate::spectrum::{Rgb, srgb};
@@ -38,14 +39,7 @@ pub const EXTENSIONS: &[&str] = &["png", "exr", "pfm"];
 
 /// Writes the film to `path` in the format its extension names.
 pub fn write(film: &Film, path: &Path, options: &OutputOptions) -> Result<()> {
-    let ext = path
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase);
-    let err = |message: String| Error::Image {
-        path: path.to_path_buf(),
-        message,
-    };
+    let err = image_error(path);
     if !options.exposure.is_finite() {
         return Err(err(format!(
             "exposure must be a finite number, not {}",
@@ -53,7 +47,7 @@ pub fn write(film: &Film, path: &Path, options: &OutputOptions) -> Result<()> {
         )));
     }
     let pixels = film.pixels();
-    match ext.as_deref() {
+    match extension(path).as_deref() {
         Some("png") => write_png(film, &pixels, path, options).map_err(err),
         Some("exr") => write_exr(film, &pixels, path).map_err(err),
         Some("pfm") => write_pfm(film, &pixels, path).map_err(|e| err(e.to_string())),
@@ -127,19 +121,20 @@ fn write_exr_named(
 /// Writes part `part` of a film (see [`crate::render::Part`]) as an EXR
 /// whose layer name records the part ("illum part I/N"), for `merge`.
 pub fn write_part(film: &Film, path: &Path, part: crate::render::Part) -> Result<()> {
-    let ext = path
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase);
-    let err = |message: String| Error::Image {
-        path: path.to_path_buf(),
-        message,
-    };
-    if ext.as_deref() != Some("exr") {
+    let err = image_error(path);
+    if extension(path).as_deref() != Some("exr") {
         return Err(err("a part of an image is written as .exr".into()));
     }
     let name = format!("{PART_PREFIX}{}/{}", part.index, part.count);
     write_exr_named(film, &film.pixels(), path, Some(&name)).map_err(err)
+}
+
+/// The error for a message about writing the image at `path`.
+fn image_error(path: &Path) -> impl Fn(String) -> Error + '_ {
+    |message| Error::Image {
+        path: path.to_path_buf(),
+        message,
+    }
 }
 
 /// The layer-name prefix of a part file.

@@ -222,7 +222,7 @@ mod tests {
     /// standard error; and checks that pdf_li agrees with each sample's pdf.
     fn solid_angle_estimate(l: &AreaLight, p: Vec3, n: u32) -> (f64, f64) {
         let mut rng = Rng::new(17);
-        let (mut sum, mut sum2) = (0.0f64, 0.0f64);
+        let mut e = crate::stats::Estimate::default();
         for _ in 0..n {
             let u = Vec2::new(rng.f32(), rng.f32());
             let x = match l.sample_li(p, u) {
@@ -246,12 +246,9 @@ mod tests {
                 }
                 None => 0.0,
             };
-            sum += x;
-            sum2 += x * x;
+            e.add(x);
         }
-        let mean = sum / n as f64;
-        let var = (sum2 / n as f64 - mean * mean).max(0.0);
-        (mean, (var / n as f64).sqrt())
+        e.result()
     }
 
     fn d(v: Vec3) -> DVec3 {

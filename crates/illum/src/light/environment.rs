@@ -248,19 +248,16 @@ mod tests {
         };
         let mut rng = Rng::new(1);
         let n = 100_000;
-        let (mut sum, mut sum2) = (0.0f64, 0.0f64);
+        let mut e = crate::stats::Estimate::default();
         for _ in 0..n {
             let s = light
                 .sample_li(Vec3::ZERO, Vec2::new(rng.f32(), rng.f32()))
                 .unwrap();
             let pdf = light.pdf_li(Vec3::ZERO, s.wi, Reached::Infinity);
             assert!((pdf - s.pdf).abs() <= 2e-3 * s.pdf, "{pdf} vs {}", s.pdf);
-            let x = (s.value.r / s.pdf) as f64;
-            sum += x;
-            sum2 += x * x;
+            e.add((s.value.r / s.pdf) as f64);
         }
-        let mean = sum / n as f64;
-        let err = ((sum2 / n as f64 - mean * mean) / n as f64).sqrt();
+        let (mean, err) = e.result();
         let want = (light.power().r / PI) as f64; // π R² ∫ L dω with R = 1
         assert!((mean - want).abs() < 4.0 * err, "{mean} ± {err} vs {want}");
         assert!(

@@ -105,6 +105,21 @@ pub struct RasterSettings {
     pub shadow_map_size: u32,
 }
 
+impl RasterSettings {
+    /// The rasterizer's part of a scene's `[render]` settings.
+    pub fn of(s: &crate::scene::RenderSettings) -> Self {
+        Self {
+            shading: s.shading,
+            interpolation: s.interpolation,
+            cull_backfaces: s.cull_backfaces,
+            spp: s.spp,
+            background: s.background,
+            clamp_vertex_colours: false,
+            shadow_map_size: if s.shadows { s.shadow_map_size } else { 0 },
+        }
+    }
+}
+
 /// Tile side in pixels.
 pub const TILE: u32 = 64;
 
@@ -479,15 +494,7 @@ impl<'a> Rasterizer<'a> {
 pub fn render(scene: &Scene) -> (Film, RenderStats) {
     let start = Instant::now();
     let s = &scene.settings;
-    let settings = RasterSettings {
-        shading: s.shading,
-        interpolation: s.interpolation,
-        cull_backfaces: s.cull_backfaces,
-        spp: s.spp,
-        background: s.background,
-        clamp_vertex_colours: false,
-        shadow_map_size: if s.shadows { s.shadow_map_size } else { 0 },
-    };
+    let settings = RasterSettings::of(s);
     let mut r = Rasterizer::new(scene, settings, s.tessellation[0], s.tessellation[1]);
     let (w, h) = (scene.camera.width, scene.camera.height);
     let mut image = vec![Rgb::BLACK; (w * h) as usize];

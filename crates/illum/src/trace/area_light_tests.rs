@@ -8,11 +8,9 @@ use glam::{DVec3, Vec3};
 use crate::brdf::lobe::cosine_hemisphere;
 use crate::geometry::{Frame, Ray};
 use crate::radiometry::irradiance;
-use crate::sampling::PixelSampler;
 use crate::scene::Scene;
-use crate::shade::{RayCount, Shading, power_heuristic};
-use crate::test_support::{Rng, scene};
-use crate::trace::direct::radiance;
+use crate::shade::power_heuristic;
+use crate::test_support::{Rng, direct_estimate, scene};
 
 /// A Lambert floor y = 0 of reflectance 0.5 seen from `EYE`, and what the
 /// test adds.
@@ -30,20 +28,7 @@ const EYE: Vec3 = Vec3::new(3.0, 1.0, 3.0);
 /// The mean red radiance over `n` samples of the ray from EYE to `target`,
 /// and its standard error.
 fn estimate(s: &Scene, target: Vec3, n: u32) -> (f64, f64) {
-    let ray = Ray::new(EYE, (target - EYE).normalize());
-    let shading = Shading::of(s);
-    let (mut sum, mut sum2) = (0.0f64, 0.0f64);
-    for i in 0..n {
-        let mut sampler = PixelSampler::new(5, 0, i, n);
-        let l = radiance(s, &shading, &ray, &mut sampler, &mut RayCount::default()).r as f64;
-        sum += l;
-        sum2 += l * l;
-    }
-    let mean = sum / n as f64;
-    (
-        mean,
-        ((sum2 / n as f64 - mean * mean).max(0.0) / n as f64).sqrt(),
-    )
+    direct_estimate(s, EYE, target, n, 5)
 }
 
 fn assert_within(got: (f64, f64), want: f64, what: &str) {

@@ -10,11 +10,8 @@ use crate::film::Image;
 use crate::geometry::Ray;
 use crate::light::{EnvironmentMap, Source};
 use crate::radiometry::irradiance;
-use crate::sampling::PixelSampler;
 use crate::scene::Scene;
-use crate::shade::{RayCount, Shading};
-use crate::test_support::scene;
-use crate::trace::direct::radiance;
+use crate::test_support::{direct_estimate, scene};
 
 const EYE: Vec3 = Vec3::new(0.0, 1.0, 3.0);
 
@@ -29,25 +26,7 @@ fn sky(render: &str) -> Scene {
 
 /// Mean and standard error of the red radiance along EYE → target.
 fn estimate(s: &Scene, target: Vec3, n: u32) -> (f64, f64) {
-    let ray = Ray::new(EYE, (target - EYE).normalize());
-    let (mut sum, mut sum2) = (0.0f64, 0.0f64);
-    for i in 0..n {
-        let mut sampler = PixelSampler::new(1, 0, i, n);
-        let l = radiance(
-            s,
-            &Shading::of(s),
-            &ray,
-            &mut sampler,
-            &mut RayCount::default(),
-        );
-        sum += l.r as f64;
-        sum2 += (l.r as f64).powi(2);
-    }
-    let mean = sum / n as f64;
-    (
-        mean,
-        ((sum2 / n as f64 - mean * mean).max(0.0) / n as f64).sqrt(),
-    )
+    direct_estimate(s, EYE, target, n, 1)
 }
 
 #[test]

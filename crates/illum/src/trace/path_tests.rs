@@ -10,32 +10,26 @@ use crate::sampling::PixelSampler;
 use crate::scene::{Camera, Geometry, Material, Object, RenderSettings, RendererKind, Scene};
 use crate::shade::{RayCount, Shading};
 use crate::spectrum::Spectrum;
+use crate::stats::Estimate;
 use crate::test_support::{Rng, scene};
 
 /// Mean and standard error of the red radiance of `n` path samples along
 /// directions from `eye` drawn by `direction`.
 fn estimate(s: &Scene, eye: Vec3, n: u32, direction: impl Fn(&mut Rng) -> Vec3) -> (f64, f64) {
     let mut rng = Rng::new(11);
-    let (mut sum, mut sum2) = (0.0f64, 0.0f64);
+    let mut e = Estimate::default();
     for i in 0..n {
         let ray = Ray::new(eye, direction(&mut rng));
         let mut sampler = PixelSampler::new(3, i as u64, 0, 1);
-        let l = super::path::radiance(
-            s,
-            &Shading::of(s),
-            &ray,
-            &mut sampler,
-            &mut RayCount::default(),
-        )
-        .r as f64;
-        sum += l;
-        sum2 += l * l;
+        e.add(path_red(s, &ray, &mut sampler));
     }
-    let mean = sum / n as f64;
-    (
-        mean,
-        ((sum2 / n as f64 - mean * mean).max(0.0) / n as f64).sqrt(),
-    )
+    e.result()
+}
+
+/// The path tracer's red radiance along `ray`.
+fn path_red(s: &Scene, ray: &Ray, sampler: &mut PixelSampler) -> f64 {
+    let mut rays = RayCount::default();
+    super::path::radiance(s, &Shading::of(s), ray, sampler, &mut rays).r as f64
 }
 
 fn settings(max_depth: u32, rr_depth: u32) -> RenderSettings {
@@ -144,25 +138,19 @@ fn with_two_segments_the_path_tracer_is_the_direct_renderer() {
         let dir = (target - eye).normalize();
         s.settings.renderer = RendererKind::Path;
         let path = estimate(&s, eye, 20_000, |_| dir);
-        let direct = {
-            let (mut sum, mut sum2) = (0.0f64, 0.0f64);
-            let n = 20_000;
-            for i in 0..n {
-                let mut sampler = PixelSampler::new(9, i as u64, 0, 1);
-                let l = super::direct::radiance(
-                    &s,
-                    &Shading::of(&s),
-                    &Ray::new(eye, dir),
-                    &mut sampler,
-                    &mut RayCount::default(),
-                )
-                .r as f64;
-                sum += l;
-                sum2 += l * l;
-            }
-            let mean = sum / n as f64;
-            (mean, ((sum2 / n as f64 - mean * mean) / n as f64).sqrt())
-        };
+        let direct = Estimate::of((0..20_000u64).map(|i| {
+            let mut sampler = PixelSampler::new(9, i, 0, 1);
+            let mut rays = RayCount::default();
+            super::direct::radiance(
+                &s,
+                &Shading::of(&s),
+                &Ray::new(eye, dir),
+                &mut sampler,
+                &mut rays,
+            )
+            .r as f64
+        }))
+        .result();
         let sigma = (path.1 * path.1 + direct.1 * direct.1).sqrt();
         assert!(
             (path.0 - direct.0).abs() < 4.0 * sigma,
@@ -215,22 +203,10 @@ fn the_sobol_sampler_converges_to_the_same_furnace() {
     let s = furnace(0.6, 1024, 3);
     let dir = Vec3::new(0.3, -0.2, 1.0).normalize();
     let n = 4096;
-    let (mut sum, mut sum2) = (0.0f64, 0.0f64);
-    for i in 0..n {
+    let got = Estimate::of((0..n).map(|i| {
         let mut sampler =
             PixelSampler::new(5, 0, i, n).with_kind(crate::sampling::SamplerKind::Sobol);
-        let l = super::path::radiance(
-            &s,
-            &Shading::of(&s),
-            &Ray::new(Vec3::ZERO, dir),
-            &mut sampler,
-            &mut RayCount::default(),
-        )
-        .r as f64;
-        sum += l;
-        sum2 += l * l;
-    }
-    let mean = sum / n as f64;
-    let err = ((sum2 / n as f64 - mean * mean) / n as f64).sqrt();
-    assert_within((mean, err), 2.5, "Sobol furnace");
+        path_red(&s, &Ray::new(Vec3::ZERO, dir), &mut sampler)
+    }));
+    assert_within(got.result(), 2.5, "Sobol furnace");
 }
