@@ -24,6 +24,7 @@ pub mod distribution;
 pub mod error;
 pub mod film;
 pub mod geometry;
+pub mod lanes;
 pub mod light;
 pub mod radiometry;
 pub mod raster;

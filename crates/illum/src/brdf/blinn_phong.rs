@@ -19,13 +19,14 @@ use std::f32::consts::PI;
 use glam::{Vec2, Vec3};
 
 use super::lobe::{phong_lobe, phong_lobe_pdf, reflect_about};
+use crate::lanes::Lane;
 
-/// ⟨N·H⟩^m, local frame.
-pub fn lobe(wi: Vec3, wo: Vec3, m: f32) -> f32 {
-    match (wi + wo).try_normalize() {
-        Some(h) => h.z.max(0.0).powf(m),
-        None => 0.0,
-    }
+/// ⟨N·H⟩^m from N·L, N·V and L·V (both on the upper side): H = (L + V)/|L + V|
+/// with |L + V|² = 2 + 2 L·V, so N·H = (N·L + N·V)/√(2 + 2 L·V).
+#[inline(always)]
+pub fn lobe<L: Lane>(cos_i: L, cos_o: L, cos_io: L, m: f32) -> L {
+    let n_h = (cos_i + cos_o) / (L::splat(2.0) + L::splat(2.0) * cos_io).sqrt();
+    n_h.min(L::splat(1.0)).pow(m)
 }
 
 /// (m + 8) / (8π).

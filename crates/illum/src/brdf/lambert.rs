@@ -19,6 +19,7 @@ use glam::{Vec2, Vec3};
 
 use super::lobe::{cosine_hemisphere, cosine_hemisphere_pdf};
 use super::{Brdf, BrdfSample};
+use crate::lanes::Lane;
 use crate::spectrum::Spectrum;
 
 #[derive(Clone, Debug, PartialEq)]
@@ -27,13 +28,23 @@ pub struct Lambert {
     pub reflectance: Spectrum,
 }
 
+impl Lambert {
+    /// f_r = ρ/π per channel where N·L > 0 and N·V > 0, for any lanes.
+    #[inline(always)]
+    pub fn eval_cosines<L: Lane>(&self, cos_i: L, cos_o: L) -> [L; 3] {
+        let zero = L::splat(0.0);
+        let up = L::and(cos_i.gt(zero), cos_o.gt(zero));
+        let f = |rho: f32| L::select(up, L::splat(rho * FRAC_1_PI), zero);
+        let rho = self.reflectance;
+        [f(rho.r), f(rho.g), f(rho.b)]
+    }
+}
+
 impl Brdf for Lambert {
     #[inline]
     fn eval(&self, wi: Vec3, wo: Vec3) -> Spectrum {
-        if wi.z <= 0.0 || wo.z <= 0.0 {
-            return Spectrum::BLACK;
-        }
-        self.reflectance * FRAC_1_PI
+        let [r, g, b] = self.eval_cosines(wi.z, wo.z);
+        Spectrum::new(r, g, b)
     }
 
     fn sample(&self, wo: Vec3, u: Vec2) -> Option<BrdfSample> {

@@ -31,6 +31,7 @@ mod tests;
 
 use glam::{Vec2, Vec3};
 
+use crate::lanes::Lane;
 use crate::spectrum::Spectrum;
 
 /// A direction sampled from a BRDF.
@@ -116,6 +117,20 @@ pub enum Model {
 }
 
 /// Forwards a method call to the model inside.
+impl Model {
+    /// f_r per channel from the cosines N·L, N·V and L·V, for any lanes,
+    /// if the model is written over lanes (Lambert and the Phong family;
+    /// the others are evaluated one point at a time).
+    #[inline(always)]
+    pub fn eval_cosines<L: Lane>(&self, cos_i: L, cos_o: L, cos_io: L) -> Option<[L; 3]> {
+        match self {
+            Model::Lambert(m) => Some(m.eval_cosines(cos_i, cos_o)),
+            Model::Phong(m) => Some(m.eval_cosines(cos_i, cos_o, cos_io)),
+            Model::Mirror(_) | Model::CookTorrance(_) => None,
+        }
+    }
+}
+
 macro_rules! each_model {
     ($self:ident, $m:ident => $call:expr) => {
         match $self {

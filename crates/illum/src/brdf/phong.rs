@@ -33,6 +33,7 @@ use glam::{Vec2, Vec3};
 use super::blinn_phong;
 use super::lobe::{cosine_hemisphere_pdf, mixture, phong_lobe, phong_lobe_pdf, reflect};
 use super::{Brdf, BrdfSample};
+use crate::lanes::Lane;
 use crate::spectrum::Spectrum;
 
 /// Which formula of the course the model follows.
@@ -64,13 +65,30 @@ pub struct Phong {
 }
 
 impl Phong {
-    /// ⟨R·V⟩^m or ⟨N·H⟩^m, and the normalization of the lobe's normalized form.
-    fn lobe(&self, wi: Vec3, wo: Vec3) -> (f32, f32) {
+    /// f_r per channel from the cosines N·L, N·V and L·V, for any lanes
+    /// (0 where L or V is below the surface). R·V = 2 (N·L)(N·V) − L·V.
+    #[inline(always)]
+    pub fn eval_cosines<L: Lane>(&self, cos_i: L, cos_o: L, cos_io: L) -> [L; 3] {
         let m = self.exponent;
-        match self.highlight {
-            Highlight::MirrorDirection => (reflect(wi).dot(wo).max(0.0).powf(m), (m + 2.0) / TAU),
-            Highlight::HalfVector => (blinn_phong::lobe(wi, wo, m), blinn_phong::normalization(m)),
-        }
+        let zero = L::splat(0.0);
+        let (lobe, norm) = match self.highlight {
+            Highlight::MirrorDirection => {
+                let r_v = L::splat(2.0) * cos_i * cos_o - cos_io;
+                (r_v.max(zero).pow(m), (m + 2.0) / TAU)
+            }
+            Highlight::HalfVector => (
+                blinn_phong::lobe(cos_i, cos_o, cos_io, m),
+                blinn_phong::normalization(m),
+            ),
+        };
+        let up = L::and(cos_i.gt(zero), cos_o.gt(zero));
+        // f = d + s·lobe per channel, with the form's d and s.
+        let (d, s, lobe) = match self.form {
+            Form::Course => (self.diffuse, self.specular, lobe / cos_i),
+            Form::Normalized => (self.diffuse * FRAC_1_PI, self.specular * norm, lobe),
+        };
+        let f = |d: f32, s: f32| L::select(up, L::splat(d) + L::splat(s) * lobe, zero);
+        [f(d.r, s.r), f(d.g, s.g), f(d.b, s.b)]
     }
 
     /// The probability of sampling the specular lobe.
@@ -88,15 +106,10 @@ impl Phong {
 }
 
 impl Brdf for Phong {
+    #[inline]
     fn eval(&self, wi: Vec3, wo: Vec3) -> Spectrum {
-        if wi.z <= 0.0 || wo.z <= 0.0 {
-            return Spectrum::BLACK;
-        }
-        let (lobe, norm) = self.lobe(wi, wo);
-        match self.form {
-            Form::Course => self.diffuse + self.specular * (lobe / wi.z),
-            Form::Normalized => self.diffuse * FRAC_1_PI + self.specular * (norm * lobe),
-        }
+        let [r, g, b] = self.eval_cosines(wi.z, wo.z, wi.dot(wo));
+        Spectrum::new(r, g, b)
     }
 
     fn sample(&self, wo: Vec3, u: Vec2) -> Option<BrdfSample> {

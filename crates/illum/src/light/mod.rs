@@ -24,6 +24,7 @@ pub use spot::SpotLight;
 
 use glam::{Vec2, Vec3};
 
+use crate::lanes::{Lane, V3};
 use crate::spectrum::Spectrum;
 
 /// What a light delivers to a point.
@@ -50,16 +51,16 @@ pub enum Reached {
     Infinity,
 }
 
-/// The unit direction from `p` towards `position`, the distance and its
-/// square; `None` when the two coincide or are not finite.
-pub(crate) fn towards(position: Vec3, p: Vec3) -> Option<(Vec3, f32, f32)> {
-    let to = position - p;
-    let d2 = to.length_squared();
-    if d2 == 0.0 || !d2.is_finite() {
-        return None;
-    }
+/// The unit direction from the points `p` towards `position`, the distance
+/// and its square, for any lanes; the mask says where they are defined (the
+/// points do not coincide with `position` and are finite).
+#[inline(always)]
+pub(crate) fn towards<L: Lane>(position: Vec3, p: V3<L>) -> (V3<L>, L, L, L::Mask) {
+    let to = V3::splat(position) - p;
+    let d2 = to.dot(to);
+    let defined = L::and(d2.gt(L::splat(0.0)), L::splat(f32::INFINITY).gt(d2));
     let d = d2.sqrt();
-    Some((to / d, d, d2))
+    (to.scale(L::splat(1.0) / d), d, d2, defined)
 }
 
 /// A light source that can be sampled from a point.

@@ -18,6 +18,7 @@ use std::f32::consts::PI;
 use glam::{Vec2, Vec3};
 
 use super::{Light, LightSample, towards};
+use crate::lanes::{Lane, V3};
 use crate::spectrum::Spectrum;
 
 #[derive(Clone, Debug, PartialEq)]
@@ -29,20 +30,30 @@ pub struct PointLight {
     pub attenuation: Option<[f32; 3]>,
 }
 
-impl Light for PointLight {
-    fn sample_li(&self, p: Vec3, _u: Vec2) -> Option<LightSample> {
-        let (wi, d, d2) = towards(self.position, p)?;
+impl PointLight {
+    /// For lanes of points p: wi towards the light, the distance d and
+    /// E/I = 1/d² (or 1/(k_c + k_l d + k_q d²)); E/I = 0 where p is at the
+    /// light or the falloff is not positive.
+    #[inline(always)]
+    pub fn incident<L: Lane>(&self, p: V3<L>) -> (V3<L>, L, L) {
+        let (wi, d, d2, defined) = towards(self.position, p);
         let falloff = match self.attenuation {
-            Some([kc, kl, kq]) => kc + kl * d + kq * d2,
+            Some([kc, kl, kq]) => L::splat(kc) + L::splat(kl) * d + L::splat(kq) * d2,
             None => d2,
         };
-        if falloff <= 0.0 {
-            return None;
-        }
-        Some(LightSample {
-            wi,
+        let zero = L::splat(0.0);
+        let lit = L::and(defined, falloff.gt(zero));
+        (wi, d, L::select(lit, L::splat(1.0) / falloff, zero))
+    }
+}
+
+impl Light for PointLight {
+    fn sample_li(&self, p: Vec3, _u: Vec2) -> Option<LightSample> {
+        let (wi, d, k) = self.incident(V3::from(p));
+        (k > 0.0).then(|| LightSample {
+            wi: wi.into(),
             distance: d,
-            value: self.intensity / falloff,
+            value: self.intensity * k,
             pdf: 1.0,
         })
     }

@@ -20,6 +20,7 @@ use std::f32::consts::TAU;
 use glam::{Vec2, Vec3};
 
 use super::{Light, LightSample, towards};
+use crate::lanes::{Lane, V3};
 use crate::spectrum::Spectrum;
 
 #[derive(Clone, Debug, PartialEq)]
@@ -38,26 +39,33 @@ pub struct SpotLight {
 }
 
 impl SpotLight {
-    /// I(θ) / I on the axis, for cos θ.
-    pub fn profile(&self, cos: f32) -> f32 {
-        if cos <= self.cos_outer {
-            return 0.0;
-        }
-        let t = ((cos - self.cos_outer) / (self.cos_inner - self.cos_outer).max(f32::MIN_POSITIVE))
-            .min(1.0);
-        let edge = t * t * (3.0 - 2.0 * t);
-        cos.powf(self.exponent) * edge
+    /// I(θ) / I on the axis, for lanes of cos θ.
+    #[inline(always)]
+    pub fn profile<L: Lane>(&self, cos: L) -> L {
+        let width = (self.cos_inner - self.cos_outer).max(f32::MIN_POSITIVE);
+        let t = ((cos - L::splat(self.cos_outer)) / L::splat(width)).min(L::splat(1.0));
+        let edge = t * t * (L::splat(3.0) - L::splat(2.0) * t);
+        let inside = cos.gt(L::splat(self.cos_outer));
+        L::select(inside, cos.pow(self.exponent) * edge, L::splat(0.0))
+    }
+
+    /// For lanes of points p: wi towards the light, the distance d and
+    /// E/I = profile(cos θ)/d² (0 outside the cone or at the light).
+    #[inline(always)]
+    pub fn incident<L: Lane>(&self, p: V3<L>) -> (V3<L>, L, L) {
+        let (wi, d, d2, defined) = towards(self.position, p);
+        let k = self.profile(V3::splat(self.direction).dot(-wi));
+        (wi, d, L::select(defined, k / d2, L::splat(0.0)))
     }
 }
 
 impl Light for SpotLight {
     fn sample_li(&self, p: Vec3, _u: Vec2) -> Option<LightSample> {
-        let (wi, d, d2) = towards(self.position, p)?;
-        let k = self.profile(self.direction.dot(-wi));
+        let (wi, d, k) = self.incident(V3::from(p));
         (k > 0.0).then(|| LightSample {
-            wi,
+            wi: wi.into(),
             distance: d,
-            value: self.intensity * (k / d2),
+            value: self.intensity * k,
             pdf: 1.0,
         })
     }

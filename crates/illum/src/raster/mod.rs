@@ -19,6 +19,7 @@
 //! image is the same for any number of threads.
 
 pub mod mesh;
+mod packet;
 pub mod setup;
 mod shadow;
 mod tile;
@@ -31,6 +32,7 @@ use glam::{Vec2, Vec3, Vec4};
 use rayon::prelude::*;
 
 pub use mesh::{Polygon, RasterMesh, uv_sphere};
+use packet::{Packets, ShadePoint};
 use setup::{Projection, ScreenTriangle, ScreenVertex};
 
 use crate::film::Film;
@@ -137,6 +139,8 @@ pub struct Rasterizer<'a> {
     vertex_material: Vec<u32>,
     /// Each light's shadow map, if shadows are on and the light has one.
     maps: Vec<Option<ShadowMap>>,
+    /// The eight-lane local model, if the lights allow it (no shadows).
+    packets: Option<Packets<'a>>,
     // Buffers kept from frame to frame.
     clip: Vec<Vec4>,
     vertices: Vec<ScreenVertex>,
@@ -169,6 +173,17 @@ struct Bin {
 
 /// Triangles per chunk of the setup stage.
 const CHUNK: usize = 8192;
+
+/// Polygons or vertices per parallel chunk of flat and Gouraud lighting.
+const LIGHT_CHUNK: usize = 1024;
+
+/// Per-thread buffers of the resolve stage: the points the visible samples
+/// show and their radiance.
+#[derive(Default)]
+struct Scratch {
+    points: Vec<ShadePoint>,
+    radiance: Vec<Rgb>,
+}
 
 impl<'a> Rasterizer<'a> {
     /// Prepares `scene`: spheres tessellated into `rings` × `segments`.
@@ -217,8 +232,19 @@ impl<'a> Rasterizer<'a> {
         } else {
             Vec::new()
         };
+        let packets = if maps.is_empty() {
+            Packets::new(
+                scene.camera.eye,
+                &scene.materials,
+                &scene.lights,
+                &scene.ambient,
+            )
+        } else {
+            None
+        };
         Self {
             scene,
+            packets,
             shading: Shading {
                 occlusion: Occlusion::Ignored,
                 ..Shading::of(scene)
@@ -274,6 +300,31 @@ impl<'a> Rasterizer<'a> {
         l
     }
 
+    /// [`Rasterizer::shade`] for every point, eight at a time where the
+    /// lights and the material allow it.
+    fn shade_points(&self, points: &[ShadePoint], out: &mut [Rgb]) {
+        debug_assert_eq!(points.len(), out.len());
+        let mut i = 0;
+        while i < points.len() {
+            let material = points[i].material;
+            let run = points[i..]
+                .iter()
+                .take(crate::lanes::WIDTH)
+                .take_while(|q| q.material == material)
+                .count();
+            let (group, colours) = (&points[i..i + run], &mut out[i..i + run]);
+            match &self.packets {
+                Some(packets) if packets.supports(material) => packets.shade(group, colours),
+                _ => {
+                    for (q, c) in group.iter().zip(colours) {
+                        *c = self.shade(q.p, q.n, q.material);
+                    }
+                }
+            }
+            i += run;
+        }
+    }
+
     /// Draws one frame into `out` (row-major, `width × height`), each pixel
     /// `convert`ed from the mean radiance of its samples.
     pub fn frame<P: Copy + Send + Sync>(
@@ -292,6 +343,7 @@ impl<'a> Rasterizer<'a> {
             .enumerate()
             .for_each(|(band, rows)| {
                 let mut raster = tile::TileRaster::new(TILE, this.samples.len());
+                let mut scratch = Scratch::default();
                 for tx in 0..tiles_x {
                     let k = (band as u32 * tiles_x + tx) as usize;
                     let (x0, y0) = (tx * TILE, band as u32 * TILE);
@@ -317,7 +369,16 @@ impl<'a> Rasterizer<'a> {
                             );
                         }
                     }
-                    this.resolve(&raster, rows, x0, tw, th, background, &convert);
+                    this.resolve(
+                        &raster,
+                        &mut scratch,
+                        rows,
+                        x0,
+                        tw,
+                        th,
+                        background,
+                        &convert,
+                    );
                 }
             });
     }
@@ -327,6 +388,7 @@ impl<'a> Rasterizer<'a> {
     fn resolve<P: Copy>(
         &self,
         raster: &tile::TileRaster,
+        scratch: &mut Scratch,
         rows: &mut [P],
         x0: u32,
         tw: u32,
@@ -334,6 +396,21 @@ impl<'a> Rasterizer<'a> {
         background: P,
         convert: &impl Fn(Rgb) -> P,
     ) {
+        // The radiance of every covered sample, in sample order.
+        let samples = (tw * th) as usize * self.samples.len();
+        let fragments = (0..samples).filter_map(|s| raster.fragment(s));
+        scratch.radiance.clear();
+        if self.settings.shading == ShadingMode::Phong {
+            scratch.points.clear();
+            scratch
+                .points
+                .extend(fragments.map(|f| self.phong_point(&f)));
+            scratch.radiance.resize(scratch.points.len(), Rgb::BLACK);
+            self.shade_points(&scratch.points, &mut scratch.radiance);
+        } else {
+            scratch.radiance.extend(fragments.map(|f| self.colour(&f)));
+        }
+        let mut shown = scratch.radiance.iter();
         let w = self.projection.width;
         let spp = self.samples.len();
         for py in 0..th {
@@ -341,9 +418,10 @@ impl<'a> Rasterizer<'a> {
             let first = py as usize * tw as usize * spp;
             if spp == 1 {
                 for (px, pixel) in row.iter_mut().enumerate() {
-                    *pixel = match raster.fragment(first + px) {
-                        None => background,
-                        Some(f) => convert(self.colour(&f)),
+                    *pixel = if raster.covered(first + px) {
+                        convert(*shown.next().unwrap())
+                    } else {
+                        background
                     };
                 }
                 continue;
@@ -351,9 +429,10 @@ impl<'a> Rasterizer<'a> {
             for (px, pixel) in row.iter_mut().enumerate() {
                 let mut sum = Rgb::BLACK;
                 for s in first + px * spp..first + (px + 1) * spp {
-                    sum += match raster.fragment(s) {
-                        None => self.settings.background,
-                        Some(f) => self.colour(&f),
+                    sum += if raster.covered(s) {
+                        *shown.next().unwrap()
+                    } else {
+                        self.settings.background
                     };
                 }
                 *pixel = convert(sum / spp as f32);
@@ -365,33 +444,45 @@ impl<'a> Rasterizer<'a> {
     fn light(&mut self) {
         let mut colours = std::mem::take(&mut self.colours);
         let mesh = &self.mesh;
-        match self.settings.shading {
-            ShadingMode::Flat => mesh
-                .polygons
-                .par_iter()
-                .map(|p| self.shade(p.centroid, p.normal, p.material))
-                .collect_into_vec(&mut colours),
-            ShadingMode::Gouraud => {
-                let clamp = self.settings.clamp_vertex_colours;
-                (0..mesh.positions.len())
-                    .into_par_iter()
-                    .map(|v| {
-                        let c =
-                            self.shade(mesh.positions[v], mesh.normals[v], self.vertex_material[v]);
-                        if clamp {
-                            c.map(|x| x.clamp(0.0, 1.0))
-                        } else {
-                            c
-                        }
-                    })
-                    .collect_into_vec(&mut colours)
+        let (count, clamp) = match self.settings.shading {
+            ShadingMode::Flat => (mesh.polygons.len(), false),
+            ShadingMode::Gouraud => (mesh.positions.len(), self.settings.clamp_vertex_colours),
+            ShadingMode::Phong => (0, false),
+        };
+        let point = |k: usize| match self.settings.shading {
+            ShadingMode::Flat => {
+                let p = &mesh.polygons[k];
+                ShadePoint {
+                    p: p.centroid,
+                    n: p.normal,
+                    material: p.material,
+                }
             }
-            ShadingMode::Phong => colours.clear(),
-        }
+            _ => ShadePoint {
+                p: mesh.positions[k],
+                n: mesh.normals[k],
+                material: self.vertex_material[k],
+            },
+        };
+        colours.clear();
+        colours.resize(count, Rgb::BLACK);
+        colours
+            .par_chunks_mut(LIGHT_CHUNK)
+            .enumerate()
+            .for_each(|(chunk, out)| {
+                let first = chunk * LIGHT_CHUNK;
+                let points: Vec<ShadePoint> = (first..first + out.len()).map(point).collect();
+                self.shade_points(&points, out);
+                if clamp {
+                    for c in out {
+                        *c = c.map(|x| x.clamp(0.0, 1.0));
+                    }
+                }
+            });
         self.colours = colours;
     }
 
-    /// The radiance a fragment shows.
+    /// The radiance a flat or Gouraud fragment shows.
     #[inline]
     fn colour(&self, f: &Fragment) -> Rgb {
         let (mesh, colours) = (&self.mesh, &self.colours);
@@ -400,14 +491,25 @@ impl<'a> Rasterizer<'a> {
         match self.settings.shading {
             ShadingMode::Flat => colours[mesh.triangle_polygon[f.triangle as usize] as usize],
             ShadingMode::Gouraud => b0 * colours[i0] + f.b1 * colours[i1] + f.b2 * colours[i2],
-            ShadingMode::Phong => {
-                let p =
-                    b0 * mesh.positions[i0] + f.b1 * mesh.positions[i1] + f.b2 * mesh.positions[i2];
-                let n = (b0 * mesh.normals[i0] + f.b1 * mesh.normals[i1] + f.b2 * mesh.normals[i2])
-                    .normalize_or_zero();
-                let polygon = mesh.triangle_polygon[f.triangle as usize];
-                self.shade(p, n, mesh.polygons[polygon as usize].material)
-            }
+            ShadingMode::Phong => unreachable!("Phong fragments are shaded as points"),
+        }
+    }
+
+    /// What a Phong fragment shows: the interpolated world position and
+    /// the interpolated normal, normalized.
+    #[inline]
+    fn phong_point(&self, f: &Fragment) -> ShadePoint {
+        let mesh = &self.mesh;
+        let [i0, i1, i2] = mesh.triangles[f.triangle as usize].map(|v| v as usize);
+        let b0 = 1.0 - f.b1 - f.b2;
+        let p = b0 * mesh.positions[i0] + f.b1 * mesh.positions[i1] + f.b2 * mesh.positions[i2];
+        let n = (b0 * mesh.normals[i0] + f.b1 * mesh.normals[i1] + f.b2 * mesh.normals[i2])
+            .normalize_or_zero();
+        let polygon = mesh.triangle_polygon[f.triangle as usize];
+        ShadePoint {
+            p,
+            n,
+            material: mesh.polygons[polygon as usize].material,
         }
     }
 

@@ -376,3 +376,49 @@ fn shadow_maps_put_the_shadows_where_the_ray_tracer_does() {
         );
     }
 }
+
+#[test]
+fn eight_lanes_shade_as_the_local_model_does_point_by_point() {
+    // Every model with a cosine form, one- and two-sided, lit from the
+    // front and from behind by point (with and without attenuation), spot
+    // and directional lights: the eight-lane path against the scalar local
+    // model that the direct renderer's closed-form tests validate.
+    let text = "[camera]\neye = [0, 1, 3]\nlook_at = [0, 0, 0]\nresolution = [8, 8]\n\
+        [[material]]\nname = \"lambert\"\nmodel = \"lambert\"\nreflectance = [0.7, 0.3, 0.2]\n\
+        [[material]]\nname = \"phong\"\nmodel = \"phong\"\ndiffuse = 0.4\nspecular = 0.5\nexponent = 32\n\
+        [[material]]\nname = \"normalized\"\nmodel = \"phong\"\nform = \"normalized\"\ndiffuse = 0.3\nspecular = 0.6\nexponent = 7.5\n\
+        [[material]]\nname = \"blinn\"\nmodel = \"blinn-phong\"\ndiffuse = 0.2\nspecular = 0.7\nexponent = 100\n\
+        [[material]]\nname = \"one-sided\"\nmodel = \"blinn-phong\"\nform = \"normalized\"\ntwo_sided = false\nemission = [0.1, 0.2, 0.3]\n\
+        [[light]]\ntype = \"point\"\nposition = [-2, 2.5, 2]\nintensity = [0.5, 0.5, 0.6]\n\
+        [[light]]\ntype = \"point\"\nposition = [1, 3, -1]\nintensity = 2\nattenuation = [1, 0.2, 0.05]\n\
+        [[light]]\ntype = \"spot\"\nposition = [0, 3, 0]\nlook_at = [0, 0, 0]\nintensity = 4\nexponent = 3\ninner_angle = 15\nouter_angle = 40\n\
+        [[light]]\ntype = \"directional\"\ndirection = [-0.86, -0.43, -0.26]\nirradiance = 0.7\n\
+        [[light]]\ntype = \"ambient\"\nintensity = [0.1, 0.1, 0.2]\n\
+        [[shape]]\ntype = \"sphere\"\ncenter = [0, 0, 0]\nradius = 1\nmaterial = \"lambert\"\n";
+    let s = scene(text);
+    let settings = RasterSettings::of(&s.settings);
+    let r = Rasterizer::new(&s, settings, 8, 16);
+    let packets = r.packets.as_ref().expect("delta lights only");
+    let mut rng = crate::test_support::Rng::new(11);
+    let mut worst: f32 = 0.0;
+    for material in 0..s.materials.len() as u32 {
+        assert!(packets.supports(material));
+        for _ in 0..200 {
+            let points: Vec<ShadePoint> = (0..crate::lanes::WIDTH)
+                .map(|_| ShadePoint {
+                    p: rng.vec3(-1.5, 1.5),
+                    n: rng.unit_vector(),
+                    material,
+                })
+                .collect();
+            let mut lanes = [Rgb::BLACK; crate::lanes::WIDTH];
+            packets.shade(&points, &mut lanes);
+            for (q, l) in points.iter().zip(lanes) {
+                let want = r.shade(q.p, q.n, q.material);
+                let error = (l - want).map(f32::abs).max_component();
+                worst = worst.max(error / want.max_component().max(1.0));
+            }
+        }
+    }
+    assert!(worst < 1e-4, "worst relative difference {worst}");
+}

@@ -60,6 +60,12 @@ impl TileRaster {
         d
     }
 
+    /// Whether a triangle covers sample `s` of the tile.
+    #[inline]
+    pub fn covered(&self, s: usize) -> bool {
+        self.triangle[s] != NONE
+    }
+
     /// The fragment of sample `s` of the tile (samples of a pixel are
     /// consecutive, pixels row by row), if any.
     #[inline]
@@ -124,21 +130,21 @@ impl TileRaster {
         }
         let inv_area = 1.0 / area as f32;
         let step = e.map(|(a, ..)| a * SUBPIXEL);
+        let width = (px1 - px0 + 1) as usize;
         for (s, &(ox, oy)) in samples.iter().enumerate() {
             for py in py0..=py1 {
                 let (sx, sy) = ((x0 + px0) * SUBPIXEL + ox, (y0 + py) * SUBPIXEL + oy);
                 // Biased edge values at the row's first sample: all ≥ 0 inside.
-                let mut w = e.map(|(a, b, c, bias)| a * sx + b * sy + c + bias);
-                let mut slot = (py as usize * self.width as usize + px0 as usize) * self.spp + s;
-                for _ in px0..=px1 {
-                    if (w[0] | w[1] | w[2]) >= 0 {
-                        let unbiased = [w[0] - e[0].3, w[1] - e[1].3, w[2] - e[2].3];
-                        self.write(t, table, slot, unbiased, inv_area, interpolation);
-                    }
-                    for k in 0..3 {
-                        w[k] += step[k];
-                    }
-                    slot += self.spp;
+                let w = e.map(|(a, b, c, bias)| a * sx + b * sy + c + bias);
+                let Some((first, last)) = span(w, step, width) else {
+                    continue;
+                };
+                let row = (py as usize * self.width as usize + px0 as usize) * self.spp + s;
+                for i in first..=last {
+                    let i64_i = i as i64;
+                    let unbiased = [0, 1, 2].map(|k| w[k] + i64_i * step[k] - e[k].3);
+                    let slot = row + i * self.spp;
+                    self.write(t, table, slot, unbiased, inv_area, interpolation);
                 }
             }
         }
@@ -182,4 +188,24 @@ impl TileRaster {
             }
         };
     }
+}
+
+/// The pixels i ∈ [0, width) of a row where every edge value w_k + i·step_k
+/// is ≥ 0, as the first and last i, found exactly in integers: no pixel
+/// outside the triangle is visited.
+#[inline]
+fn span(w: [i64; 3], step: [i64; 3], width: usize) -> Option<(usize, usize)> {
+    let (mut first, mut last) = (0i64, width as i64 - 1);
+    for k in 0..3 {
+        let (w, s) = (w[k], step[k]);
+        match s.signum() {
+            0 if w < 0 => return None,
+            0 => {}
+            // w + i s ≥ 0 ⇔ i ≥ ⌈−w / s⌉.
+            1 => first = first.max((-w).div_euclid(s) + ((-w).rem_euclid(s) != 0) as i64),
+            // w + i s ≥ 0 ⇔ i ≤ ⌊w / −s⌋.
+            _ => last = last.min(w.div_euclid(-s)),
+        }
+    }
+    (first <= last).then_some((first as usize, last as usize))
 }

@@ -1,0 +1,159 @@
+//! The local model for eight points at once: the rasterizer's fast path.
+//!
+//! For points p with unit normals N and one material, seen from the eye:
+//!
+//! L_o = r_a I_a + Σ_lights f_r(N·L, N·V, L·V) · E_L · ⟨N·L⟩ (+ L_e in front)
+//!
+//! with V = normalize(eye − p), the normal turned towards V on two-sided
+//! materials, and E_L the irradiance each delta light (point, spot,
+//! directional) delivers at normal incidence — exactly what
+//! [`crate::shade::local_illumination`] computes for delta lights without
+//! shadows, with the same model and light formulas ([`crate::lanes`]) run
+//! on eight lanes. Scenes with lights that have extent, shadow maps, and
+//! models without a cosine form (mirror, Cook–Torrance) are shaded one
+//! point at a time instead.
+
+use glam::Vec3;
+
+use crate::brdf::Brdf;
+use crate::lanes::{F8, Lane, V3, WIDTH};
+use crate::light::{AmbientLight, Source};
+use crate::scene::Material;
+use crate::spectrum::Rgb;
+
+/// A point to shade: world position, unit normal (zero if degenerate) and
+/// material.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShadePoint {
+    pub p: Vec3,
+    pub n: Vec3,
+    pub material: u32,
+}
+
+/// What the eight-lane model needs of a scene whose lights are all delta
+/// lights.
+pub struct Packets<'a> {
+    eye: Vec3,
+    materials: &'a [Material],
+    lights: &'a [Source],
+    ambient: &'a AmbientLight,
+}
+
+impl<'a> Packets<'a> {
+    /// The fast path for these lights, unless one of them has extent.
+    pub fn new(
+        eye: Vec3,
+        materials: &'a [Material],
+        lights: &'a [Source],
+        ambient: &'a AmbientLight,
+    ) -> Option<Self> {
+        let delta = |l: &Source| {
+            matches!(
+                l,
+                Source::Point(_) | Source::Spot(_) | Source::Directional(_)
+            )
+        };
+        lights.iter().all(delta).then_some(Self {
+            eye,
+            materials,
+            lights,
+            ambient,
+        })
+    }
+
+    /// Whether points of `material` can be shaded here.
+    pub fn supports(&self, material: u32) -> bool {
+        self.materials[material as usize]
+            .model
+            .eval_cosines(0.0f32, 0.0, 0.0)
+            .is_some()
+    }
+
+    /// L_o of up to eight points of one supported material into `out`.
+    pub fn shade(&self, points: &[ShadePoint], out: &mut [Rgb]) {
+        debug_assert!(!points.is_empty() && points.len() <= WIDTH && out.len() == points.len());
+        // Lanes beyond the points repeat the last one.
+        let last = points.len() - 1;
+        let p = V3::from_fn(|i| points[i.min(last)].p);
+        let n = V3::from_fn(|i| points[i.min(last)].n);
+        let l = dispatch(self, p, n, points[0].material);
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = Rgb::new(l[0].0[i], l[1].0[i], l[2].0[i]);
+        }
+    }
+}
+
+/// [`radiance`] compiled for the widest vectors the processor has.
+fn dispatch(packets: &Packets, p: V3<F8>, n: V3<F8>, material: u32) -> [F8; 3] {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        #[target_feature(enable = "avx2")]
+        fn wide(packets: &Packets, p: V3<F8>, n: V3<F8>, material: u32) -> [F8; 3] {
+            radiance(packets, p, n, material)
+        }
+        // SAFETY: the processor has AVX2, checked above.
+        return unsafe { wide(packets, p, n, material) };
+    }
+    radiance(packets, p, n, material)
+}
+
+/// The local model at eight points: see the module's formula.
+#[inline(always)]
+fn radiance(packets: &Packets, p: V3<F8>, n: V3<F8>, material: u32) -> [F8; 3] {
+    let zero = F8::splat(0.0);
+    let m = &packets.materials[material as usize];
+    let to_eye = V3::splat(packets.eye) - p;
+    let distance = to_eye.dot(to_eye).sqrt();
+    let seen = distance.gt(zero);
+    let wo = to_eye.scale(F8::select(seen, F8::splat(1.0) / distance, zero));
+    let n_v = n.dot(wo);
+    // Two-sided: the normal turned towards a viewer behind it.
+    let (front, back) = (n_v.gt(zero), zero.gt(n_v));
+    let side = F8::select(back, F8::splat(-1.0), F8::splat(1.0));
+    let (n_s, cos_o) = (n.scale(side), n_v * side);
+    let ambient = packets.ambient.reflected(m.model.ambient_reflectance());
+    let mut l = [
+        F8::splat(ambient.r),
+        F8::splat(ambient.g),
+        F8::splat(ambient.b),
+    ];
+    for light in packets.lights {
+        let (wi, intensity, k) = match light {
+            Source::Point(s) => {
+                let (wi, _, k) = s.incident(p);
+                (wi, s.intensity, k)
+            }
+            Source::Spot(s) => {
+                let (wi, _, k) = s.incident(p);
+                (wi, s.intensity, k)
+            }
+            Source::Directional(d) => (V3::splat(-d.direction), d.irradiance, F8::splat(1.0)),
+            Source::Area(_) | Source::Environment(_) => {
+                unreachable!("Packets::new admits delta lights only")
+            }
+        };
+        let cos_i = n_s.dot(wi);
+        let Some(f) = m.model.eval_cosines(cos_i, cos_o, wi.dot(wo)) else {
+            unreachable!("Packets::supports admits models with a cosine form only")
+        };
+        let lit = cos_i.gt(zero);
+        let e = intensity.to_array();
+        for c in 0..3 {
+            let term = f[c] * (F8::splat(e[c]) * k) * cos_i;
+            l[c] = l[c] + F8::select(lit, term, zero);
+        }
+    }
+    let emission = m.emission.to_array();
+    // A one-sided material is black from behind.
+    let behind = F8::select(
+        back,
+        F8::splat(if m.two_sided { 1.0 } else { 0.0 }),
+        F8::splat(1.0),
+    );
+    let shown = |l: F8, e: f32| l * behind + F8::select(front, F8::splat(e), zero);
+    [
+        shown(l[0], emission[0]),
+        shown(l[1], emission[1]),
+        shown(l[2], emission[2]),
+    ]
+}
