@@ -143,8 +143,12 @@ impl Neg for F8 {
     }
 }
 
+/// A condition per lane of [`F8`]: all bits set (−1) where it holds, 0
+/// elsewhere (the form vector comparisons produce).
+pub type M8 = [i32; WIDTH];
+
 impl Lane for F8 {
-    type Mask = [bool; WIDTH];
+    type Mask = M8;
 
     #[inline(always)]
     fn splat(v: f32) -> Self {
@@ -169,15 +173,15 @@ impl Lane for F8 {
         self.map(|x| pow(x, m))
     }
     #[inline(always)]
-    fn gt(self, o: Self) -> [bool; WIDTH] {
-        let mut r = [false; WIDTH];
+    fn gt(self, o: Self) -> M8 {
+        let mut r = [0; WIDTH];
         for (i, v) in r.iter_mut().enumerate() {
-            *v = self.0[i] > o.0[i];
+            *v = -((self.0[i] > o.0[i]) as i32);
         }
         r
     }
     #[inline(always)]
-    fn and(a: [bool; WIDTH], b: [bool; WIDTH]) -> [bool; WIDTH] {
+    fn and(a: M8, b: M8) -> M8 {
         let mut r = a;
         for (v, b) in r.iter_mut().zip(b) {
             *v &= b;
@@ -185,8 +189,8 @@ impl Lane for F8 {
         r
     }
     #[inline(always)]
-    fn select(mask: [bool; WIDTH], a: Self, b: Self) -> Self {
-        Self::from_fn(|i| if mask[i] { a.0[i] } else { b.0[i] })
+    fn select(mask: M8, a: Self, b: Self) -> Self {
+        Self::from_fn(|i| if mask[i] != 0 { a.0[i] } else { b.0[i] })
     }
 }
 
@@ -212,9 +216,12 @@ fn log2(x: f32) -> f32 {
 #[inline(always)]
 fn exp2(y: f32) -> f32 {
     let y = y.clamp(-126.0, 127.0);
-    // Round to nearest without a library call.
-    let n = (y + 0.5f32.copysign(y)) as i32;
-    let z = (y - n as f32) * std::f32::consts::LN_2;
+    // n = round(y) by adding 1.5·2^23, which leaves n in the low mantissa
+    // bits (no float-to-integer conversion, which would not vectorize).
+    const MAGIC: f32 = 12_582_912.0;
+    let t = y + MAGIC;
+    let n = t.to_bits() as i32 - MAGIC.to_bits() as i32;
+    let z = (y - (t - MAGIC)) * std::f32::consts::LN_2;
     let p = 1.0
         + z * (1.0
             + z * (1.0 / 2.0

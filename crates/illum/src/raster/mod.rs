@@ -317,7 +317,7 @@ impl<'a> Rasterizer<'a> {
                 Some(packets) if packets.supports(material) => packets.shade(group, colours),
                 _ => {
                     for (q, c) in group.iter().zip(colours) {
-                        *c = self.shade(q.p, q.n, q.material);
+                        *c = self.shade(q.p, q.n.normalize_or_zero(), q.material);
                     }
                 }
             }
@@ -357,58 +357,51 @@ impl<'a> Rasterizer<'a> {
                         continue;
                     }
                     raster.clear(tw, th);
-                    for bin in &this.bins {
+                    for (b, bin) in this.bins.iter().enumerate() {
                         for &i in &bin.order[bin.start[k] as usize..bin.start[k + 1] as usize] {
-                            raster.draw(
-                                &bin.triangles[i as usize],
-                                &bin.table,
-                                x0 as i64,
-                                y0 as i64,
-                                &this.samples,
-                                this.settings.interpolation,
-                            );
+                            let id = (b as u64) << 32 | i as u64;
+                            let t = &bin.triangles[i as usize];
+                            raster.draw(t, id, x0 as i64, y0 as i64, &this.samples);
                         }
                     }
-                    this.resolve(
-                        &raster,
-                        &mut scratch,
-                        rows,
-                        x0,
-                        tw,
-                        th,
-                        background,
-                        &convert,
-                    );
+                    let tile = ([x0, y0], [tw, th]);
+                    this.resolve(&raster, &mut scratch, rows, tile, background, &convert);
                 }
             });
     }
 
-    /// Writes the tile's pixels at column `x0` of the band `rows`.
-    #[allow(clippy::too_many_arguments)]
+    /// Writes the pixels of the tile (origin, size) into the band `rows`.
     fn resolve<P: Copy>(
         &self,
         raster: &tile::TileRaster,
         scratch: &mut Scratch,
         rows: &mut [P],
-        x0: u32,
-        tw: u32,
-        th: u32,
+        ([x0, y0], [tw, th]): ([u32; 2], [u32; 2]),
         background: P,
         convert: &impl Fn(Rgb) -> P,
     ) {
         // The radiance of every covered sample, in sample order.
-        let samples = (tw * th) as usize * self.samples.len();
-        let fragments = (0..samples).filter_map(|s| raster.fragment(s));
         scratch.radiance.clear();
-        if self.settings.shading == ShadingMode::Phong {
-            scratch.points.clear();
-            scratch
-                .points
-                .extend(fragments.map(|f| self.phong_point(&f)));
-            scratch.radiance.resize(scratch.points.len(), Rgb::BLACK);
-            self.shade_points(&scratch.points, &mut scratch.radiance);
-        } else {
-            scratch.radiance.extend(fragments.map(|f| self.colour(&f)));
+        let tile = ([x0, y0], [tw, th]);
+        let interpolation = self.settings.interpolation;
+        match self.settings.shading {
+            ShadingMode::Flat => self.each_seen(raster, tile, |_, _, _, t| {
+                let polygon = self.mesh.triangle_polygon[t.triangle as usize];
+                scratch.radiance.push(self.colours[polygon as usize]);
+            }),
+            ShadingMode::Gouraud => self.each_seen(raster, tile, |sx, sy, bin, t| {
+                let f = tile::fragment(t, &bin.table, sx, sy, interpolation);
+                scratch.radiance.push(self.gouraud(&f));
+            }),
+            ShadingMode::Phong => {
+                scratch.points.clear();
+                self.each_seen(raster, tile, |sx, sy, bin, t| {
+                    let f = tile::fragment(t, &bin.table, sx, sy, interpolation);
+                    scratch.points.push(self.phong_point(&f));
+                });
+                scratch.radiance.resize(scratch.points.len(), Rgb::BLACK);
+                self.shade_points(&scratch.points, &mut scratch.radiance);
+            }
         }
         let mut shown = scratch.radiance.iter();
         let w = self.projection.width;
@@ -418,7 +411,7 @@ impl<'a> Rasterizer<'a> {
             let first = py as usize * tw as usize * spp;
             if spp == 1 {
                 for (px, pixel) in row.iter_mut().enumerate() {
-                    *pixel = if raster.covered(first + px) {
+                    *pixel = if raster.seen(first + px).is_some() {
                         convert(*shown.next().unwrap())
                     } else {
                         background
@@ -429,7 +422,7 @@ impl<'a> Rasterizer<'a> {
             for (px, pixel) in row.iter_mut().enumerate() {
                 let mut sum = Rgb::BLACK;
                 for s in first + px * spp..first + (px + 1) * spp {
-                    sum += if raster.covered(s) {
+                    sum += if raster.seen(s).is_some() {
                         *shown.next().unwrap()
                     } else {
                         self.settings.background
@@ -482,29 +475,55 @@ impl<'a> Rasterizer<'a> {
         self.colours = colours;
     }
 
-    /// The radiance a flat or Gouraud fragment shows.
-    #[inline]
-    fn colour(&self, f: &Fragment) -> Rgb {
-        let (mesh, colours) = (&self.mesh, &self.colours);
-        let [i0, i1, i2] = mesh.triangles[f.triangle as usize].map(|v| v as usize);
-        let b0 = 1.0 - f.b1 - f.b2;
-        match self.settings.shading {
-            ShadingMode::Flat => colours[mesh.triangle_polygon[f.triangle as usize] as usize],
-            ShadingMode::Gouraud => b0 * colours[i0] + f.b1 * colours[i1] + f.b2 * colours[i2],
-            ShadingMode::Phong => unreachable!("Phong fragments are shaded as points"),
+    /// Calls `f` with the fixed-point position, the bin and the screen
+    /// triangle of every covered sample of the tile, in sample order.
+    fn each_seen<'b>(
+        &'b self,
+        raster: &tile::TileRaster,
+        ([x0, y0], [tw, th]): ([u32; 2], [u32; 2]),
+        mut f: impl FnMut(i64, i64, &'b Bin, &'b ScreenTriangle),
+    ) {
+        let mut s = 0;
+        for py in 0..th as i64 {
+            for px in 0..tw as i64 {
+                let (x, y) = (
+                    (x0 as i64 + px) * setup::SUBPIXEL,
+                    (y0 as i64 + py) * setup::SUBPIXEL,
+                );
+                for &(ox, oy) in &self.samples {
+                    if let Some(id) = raster.seen(s) {
+                        let bin = &self.bins[(id >> 32) as usize];
+                        f(
+                            x + ox,
+                            y + oy,
+                            bin,
+                            &bin.triangles[(id & 0xffff_ffff) as usize],
+                        );
+                    }
+                    s += 1;
+                }
+            }
         }
     }
 
+    /// The radiance a Gouraud fragment shows: the vertex colours
+    /// interpolated.
+    #[inline]
+    fn gouraud(&self, f: &Fragment) -> Rgb {
+        let [i0, i1, i2] = self.mesh.triangles[f.triangle as usize].map(|v| v as usize);
+        let c = &self.colours;
+        (1.0 - f.b1 - f.b2) * c[i0] + f.b1 * c[i1] + f.b2 * c[i2]
+    }
+
     /// What a Phong fragment shows: the interpolated world position and
-    /// the interpolated normal, normalized.
+    /// the interpolated normal (normalized when shaded).
     #[inline]
     fn phong_point(&self, f: &Fragment) -> ShadePoint {
         let mesh = &self.mesh;
         let [i0, i1, i2] = mesh.triangles[f.triangle as usize].map(|v| v as usize);
         let b0 = 1.0 - f.b1 - f.b2;
         let p = b0 * mesh.positions[i0] + f.b1 * mesh.positions[i1] + f.b2 * mesh.positions[i2];
-        let n = (b0 * mesh.normals[i0] + f.b1 * mesh.normals[i1] + f.b2 * mesh.normals[i2])
-            .normalize_or_zero();
+        let n = b0 * mesh.normals[i0] + f.b1 * mesh.normals[i1] + f.b2 * mesh.normals[i2];
         let polygon = mesh.triangle_polygon[f.triangle as usize];
         ShadePoint {
             p,

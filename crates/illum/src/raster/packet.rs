@@ -21,8 +21,8 @@ use crate::light::{AmbientLight, Source};
 use crate::scene::Material;
 use crate::spectrum::Rgb;
 
-/// A point to shade: world position, unit normal (zero if degenerate) and
-/// material.
+/// A point to shade: world position, normal (of any length: normalized
+/// here, zero if degenerate) and material.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ShadePoint {
     pub p: Vec3,
@@ -102,6 +102,8 @@ fn dispatch(packets: &Packets, p: V3<F8>, n: V3<F8>, material: u32) -> [F8; 3] {
 fn radiance(packets: &Packets, p: V3<F8>, n: V3<F8>, material: u32) -> [F8; 3] {
     let zero = F8::splat(0.0);
     let m = &packets.materials[material as usize];
+    let length = n.dot(n).sqrt();
+    let n = n.scale(F8::select(length.gt(zero), F8::splat(1.0) / length, zero));
     let to_eye = V3::splat(packets.eye) - p;
     let distance = to_eye.dot(to_eye).sqrt();
     let seen = distance.gt(zero);

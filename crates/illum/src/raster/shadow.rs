@@ -13,7 +13,6 @@
 
 use glam::{Vec3, Vec4};
 
-use super::Interpolation;
 use super::mesh::RasterMesh;
 use super::setup::{self, Projection, SUBPIXEL};
 use super::tile::TileRaster;
@@ -153,8 +152,8 @@ fn render(mesh: &RasterMesh, projection: Projection, fov: f32, size: u32) -> Vie
         );
     }
     let centre = (SUBPIXEL / 2, SUBPIXEL / 2);
-    for t in &tris {
-        raster.draw(t, &table, 0, 0, &[centre], Interpolation::Perspective);
+    for (id, t) in tris.iter().enumerate() {
+        raster.draw(t, id as u64, 0, 0, &[centre]);
     }
     View {
         projection,

@@ -46,9 +46,9 @@ fn coverage(tris: &[ScreenTriangle]) -> Vec<u32> {
     for t in tris {
         let mut r = TileRaster::new(W, 1);
         r.clear(W, W);
-        r.draw(t, &[], 0, 0, &[(128, 128)], Interpolation::Perspective);
+        r.draw(t, 0, 0, 0, &[(128, 128)]);
         for (i, c) in count.iter_mut().enumerate() {
-            *c += r.fragment(i).is_some() as u32;
+            *c += r.seen(i).is_some() as u32;
         }
     }
     count
@@ -149,17 +149,25 @@ fn the_nearer_triangle_wins_in_either_order() {
         let mut r = TileRaster::new(W, 1);
         r.clear(W, W);
         for t in order {
-            r.draw(t, &[], 0, 0, &[(128, 128)], Interpolation::Perspective);
+            r.draw(t, t.triangle as u64, 0, 0, &[(128, 128)]);
         }
         // (20, 20) is inside both; (40, 35) only in the far one.
-        assert_eq!(r.fragment(20 * W as usize + 20).unwrap().triangle, 1);
-        assert_eq!(r.fragment(35 * W as usize + 40).unwrap().triangle, 2);
+        assert_eq!(r.seen(20 * W as usize + 20), Some(1));
+        assert_eq!(r.seen(35 * W as usize + 40), Some(2));
     }
 }
 
-/// The world point a fragment shows on the scene triangle `p`.
-fn point_of(r: &TileRaster, pixel: usize, p: [Vec3; 3]) -> Vec3 {
-    let f = r.fragment(pixel).expect("covered");
+/// The world point screen triangle `t` shows at the centre of `pixel` on
+/// the scene triangle `p`.
+fn point_of(
+    t: &ScreenTriangle,
+    table: &[[Vec3; 3]],
+    pixel: (usize, usize),
+    interpolation: Interpolation,
+    p: [Vec3; 3],
+) -> Vec3 {
+    let centre = |v: usize| v as i64 * 256 + 128;
+    let f = super::tile::fragment(t, table, centre(pixel.0), centre(pixel.1), interpolation);
     (1.0 - f.b1 - f.b2) * p[0] + f.b1 * p[1] + f.b2 * p[2]
 }
 
@@ -193,8 +201,9 @@ fn perspective_correct_interpolation_finds_the_point_the_camera_ray_hits() {
     let error = |interpolation| {
         let mut r = TileRaster::new(W, 1);
         r.clear(W, W);
-        r.draw(&tris[0], &table, 0, 0, &[(128, 128)], interpolation);
-        (point_of(&r, pixel.1 * W as usize + pixel.0, p) - want).length()
+        r.draw(&tris[0], 0, 0, 0, &[(128, 128)]);
+        assert!(r.seen(pixel.1 * W as usize + pixel.0).is_some(), "covered");
+        (point_of(&tris[0], &table, pixel, interpolation, p) - want).length()
     };
     let perspective = error(Interpolation::Perspective);
     assert!(perspective < 1e-3 * want.length(), "{perspective}");

@@ -1,14 +1,17 @@
-//! Rasterizing the triangles of one tile: edge functions on fixed-point
-//! coordinates, the top-left fill rule, a z-buffer of 1/w per sample.
+//! Rasterizing the triangles of one tile into a visibility buffer: edge
+//! functions on fixed-point coordinates, the top-left fill rule, a z-buffer
+//! of 1/w per sample, and per sample the id of the triangle it sees.
 //!
 //! With the vertices ordered so that the signed area A is positive, the
 //! edge function of edge a → b at p is E(p) = (b_x − a_x)(p_y − a_y) −
 //! (b_y − a_y)(p_x − a_x), positive inside. A sample exactly on an edge
 //! belongs to the triangle only if the edge is a top edge (horizontal,
 //! b_x > a_x) or a left edge (b_y < a_y): of two triangles sharing the
-//! edge, exactly one draws it. Barycentrics are E_i / A; perspective-correct
-//! ones weight each by its vertex's 1/w and renormalize; depth is the
-//! interpolated 1/w, the larger nearer, ties kept by the first drawn.
+//! edge, exactly one draws it. Depth is the interpolated 1/w (affine on
+//! the screen), the larger nearer, ties kept by the first drawn.
+//! Barycentrics are found afterwards, only for the samples that stay
+//! visible ([`fragment`]): E_k / A, or perspective-correct, each weighted
+//! by its vertex's 1/w and renormalized.
 
 use glam::Vec3;
 
@@ -20,15 +23,14 @@ pub struct TileRaster {
     spp: usize,
     width: u32,
     height: u32,
-    /// Per sample: 1/w of the nearest fragment (0: none yet).
+    /// Per sample: 1/w of the nearest triangle (0: none yet).
     depth: Vec<f32>,
-    /// Per sample: the triangle seen ([`NONE`]: none) and its b1, b2.
-    triangle: Vec<u32>,
-    weights: Vec<[f32; 2]>,
+    /// Per sample: the id of the nearest triangle ([`NONE`]: none).
+    seen: Vec<u64>,
 }
 
 /// No triangle.
-pub const NONE: u32 = u32::MAX;
+pub const NONE: u64 = u64::MAX;
 
 impl TileRaster {
     pub fn new(side: u32, spp: usize) -> Self {
@@ -38,8 +40,7 @@ impl TileRaster {
             width: side,
             height: side,
             depth: vec![0.0; n],
-            triangle: vec![NONE; n],
-            weights: vec![[0.0; 2]; n],
+            seen: vec![NONE; n],
         }
     }
 
@@ -49,7 +50,7 @@ impl TileRaster {
         self.height = height;
         let n = (width * height) as usize * self.spp;
         self.depth[..n].fill(0.0);
-        self.triangle[..n].fill(NONE);
+        self.seen[..n].fill(NONE);
     }
 
     /// The depth (1/w, 0 where nothing was drawn) of every sample.
@@ -60,36 +61,18 @@ impl TileRaster {
         d
     }
 
-    /// Whether a triangle covers sample `s` of the tile.
+    /// The id of the triangle sample `s` of the tile sees (samples of a
+    /// pixel are consecutive, pixels row by row), if any.
     #[inline]
-    pub fn covered(&self, s: usize) -> bool {
-        self.triangle[s] != NONE
+    pub fn seen(&self, s: usize) -> Option<u64> {
+        let id = self.seen[s];
+        (id != NONE).then_some(id)
     }
 
-    /// The fragment of sample `s` of the tile (samples of a pixel are
-    /// consecutive, pixels row by row), if any.
-    #[inline]
-    pub fn fragment(&self, s: usize) -> Option<Fragment> {
-        let t = self.triangle[s];
-        (t != NONE).then(|| Fragment {
-            triangle: t,
-            b1: self.weights[s][0],
-            b2: self.weights[s][1],
-        })
-    }
-
-    /// Draws triangle `t` into the tile whose top-left pixel is (x0, y0);
-    /// `table` holds the weights of clipped triangles.
-    #[allow(clippy::too_many_arguments)]
-    pub fn draw(
-        &mut self,
-        t: &ScreenTriangle,
-        table: &[[Vec3; 3]],
-        x0: i64,
-        y0: i64,
-        samples: &[(i64, i64)],
-        interpolation: Interpolation,
-    ) {
+    /// Draws triangle `t` under the id `id` into the tile whose top-left
+    /// pixel is (x0, y0); pixel p samples at p·256 + o for the offsets o
+    /// of `samples`.
+    pub fn draw(&mut self, t: &ScreenTriangle, id: u64, x0: i64, y0: i64, samples: &[(i64, i64)]) {
         let (x, y) = (t.x.map(|v| v as i64), t.y.map(|v| v as i64));
         let area = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
         debug_assert!(area > 0);
@@ -107,8 +90,7 @@ impl TileRaster {
             )
         };
         let e = [edge(0), edge(1), edge(2)];
-        // The pixels with a sample position inside the box, within the tile:
-        // pixel p samples at p·256 + o for the offsets o of `samples`.
+        // The pixels with a sample position inside the box, within the tile.
         let min = |v: &[i64; 3]| *v.iter().min().unwrap();
         let max = |v: &[i64; 3]| *v.iter().max().unwrap();
         let (ox_min, ox_max) = (
@@ -128,8 +110,21 @@ impl TileRaster {
         if px0 > px1 || py0 > py1 {
             return;
         }
-        let inv_area = 1.0 / area as f32;
+        // 1/w = Σ_k E_k (1/w_k) / A is affine on the screen: its value at
+        // a sample and its step per pixel, in f64 (the inside test stays
+        // exact in integers).
+        let inv_area = 1.0 / area as f64;
+        let depth_at = |sx: i64, sy: i64| {
+            (0..3)
+                .map(|k| (e[k].0 * sx + e[k].1 * sy + e[k].2) as f64 * t.inv_w[k] as f64)
+                .sum::<f64>()
+                * inv_area
+        };
         let step = e.map(|(a, ..)| a * SUBPIXEL);
+        let depth_step = (0..3)
+            .map(|k| step[k] as f64 * t.inv_w[k] as f64)
+            .sum::<f64>()
+            * inv_area;
         let width = (px1 - px0 + 1) as usize;
         for (s, &(ox, oy)) in samples.iter().enumerate() {
             for py in py0..=py1 {
@@ -140,53 +135,82 @@ impl TileRaster {
                     continue;
                 };
                 let row = (py as usize * self.width as usize + px0 as usize) * self.spp + s;
-                for i in first..=last {
-                    let i64_i = i as i64;
-                    let unbiased = [0, 1, 2].map(|k| w[k] + i64_i * step[k] - e[k].3);
-                    let slot = row + i * self.spp;
-                    self.write(t, table, slot, unbiased, inv_area, interpolation);
+                let depth0 = depth_at(sx, sy);
+                if self.spp == 1 {
+                    self.test(id, row, 1, first, last, depth0, depth_step);
+                } else {
+                    self.test(id, row, self.spp, first, last, depth0, depth_step);
                 }
             }
         }
     }
 
-    /// The depth test and, if nearer, the fragment of sample `slot` with
-    /// edge values `w` (the barycentrics times the area).
-    #[inline]
+    /// The depth test of the samples `row + i·stride`, i ∈ [first, last],
+    /// of depth depth0 + i·step.
+    #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn write(
+    fn test(
         &mut self,
-        t: &ScreenTriangle,
-        table: &[[Vec3; 3]],
-        slot: usize,
-        w: [i64; 3],
-        inv_area: f32,
-        interpolation: Interpolation,
+        id: u64,
+        row: usize,
+        stride: usize,
+        first: usize,
+        last: usize,
+        depth0: f64,
+        step: f64,
     ) {
-        let f = [0, 1, 2].map(|k| w[k] as f32 * t.inv_w[k]);
-        let sum = f[0] + f[1] + f[2];
-        let depth = sum * inv_area;
-        if depth <= self.depth[slot] {
-            return;
+        for i in first..=last {
+            let slot = row + i * stride;
+            let depth = (depth0 + i as f64 * step) as f32;
+            if depth > self.depth[slot] {
+                self.depth[slot] = depth;
+                self.seen[slot] = id;
+            }
         }
-        self.depth[slot] = depth;
-        let b = match interpolation {
-            Interpolation::Perspective => {
-                let inv = 1.0 / sum;
-                f.map(|v| v * inv)
-            }
-            Interpolation::Screen => w.map(|v| v as f32 * inv_area),
-        };
-        self.triangle[slot] = t.triangle;
-        self.weights[slot] = match t.weights {
-            IDENTITY => [b[1], b[2]],
-            SWAPPED => [b[2], b[1]],
-            i => {
-                let w = &table[i as usize];
-                let orig = b[0] * w[0] + b[1] * w[1] + b[2] * w[2];
-                [orig.y, orig.z]
-            }
-        };
+    }
+}
+
+/// What triangle `t` shows at the fixed-point sample position (sx, sy):
+/// the scene triangle and its barycentrics b1, b2 there (`table` holds the
+/// weights of clipped triangles).
+#[inline]
+pub fn fragment(
+    t: &ScreenTriangle,
+    table: &[[Vec3; 3]],
+    sx: i64,
+    sy: i64,
+    interpolation: Interpolation,
+) -> Fragment {
+    let (x, y) = (t.x.map(|v| v as i64), t.y.map(|v| v as i64));
+    let e = [0, 1, 2].map(|k| {
+        let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+        ((x[b] - x[a]) * (sy - y[a]) - (y[b] - y[a]) * (sx - x[a])) as f32
+    });
+    let b = match interpolation {
+        Interpolation::Perspective => {
+            let f = [0, 1, 2].map(|k| e[k] * t.inv_w[k]);
+            let inv = 1.0 / (f[0] + f[1] + f[2]);
+            f.map(|v| v * inv)
+        }
+        Interpolation::Screen => {
+            let area = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
+            let inv = 1.0 / area as f32;
+            e.map(|v| v * inv)
+        }
+    };
+    let [b1, b2] = match t.weights {
+        IDENTITY => [b[1], b[2]],
+        SWAPPED => [b[2], b[1]],
+        i => {
+            let w = &table[i as usize];
+            let orig = b[0] * w[0] + b[1] * w[1] + b[2] * w[2];
+            [orig.y, orig.z]
+        }
+    };
+    Fragment {
+        triangle: t.triangle,
+        b1,
+        b2,
     }
 }
 
