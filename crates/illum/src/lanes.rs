@@ -170,7 +170,24 @@ impl Lane for F8 {
     }
     #[inline(always)]
     fn pow(self, m: f32) -> Self {
-        self.map(|x| pow(x, m))
+        if m.fract() == 0.0 && (1.0..=65536.0).contains(&m) {
+            // An integer exponent (the course's m usually is): by squaring,
+            // within a few units in the last place. Bases whose power would
+            // be subnormal count as 0 (subnormal arithmetic is very slow).
+            let tiny = F8::splat(pow(f32::MIN_POSITIVE, 1.0 / m));
+            let mut base = F8::select(self.gt(tiny), self, F8::splat(0.0));
+            let (mut e, mut r) = (m as u32, F8::splat(1.0));
+            while e > 0 {
+                if e & 1 == 1 {
+                    r = r * base;
+                }
+                base = base * base;
+                e >>= 1;
+            }
+            r
+        } else {
+            self.map(|x| pow(x, m))
+        }
     }
     #[inline(always)]
     fn gt(self, o: Self) -> M8 {
@@ -361,6 +378,29 @@ mod tests {
         }
         assert!(worst < 4e-6, "worst relative error {worst}");
         assert!(worst_tiny < 2e-5, "worst relative error {worst_tiny}");
+    }
+
+    #[test]
+    fn eight_lane_pow_agrees_with_double_precision() {
+        // Integer exponents go by squaring, the others by exp2(m log2 x);
+        // either way the rounding error grows with m, to about m ε.
+        for m in [1.0f32, 2.0, 7.5, 32.0, 100.0, 1000.0] {
+            let tolerance = (m as f64 + 32.0) * f32::EPSILON as f64;
+            for i in 0..500 {
+                let x = F8::from_fn(|k| (i * 8 + k) as f32 / 4000.0);
+                let got = x.pow(m);
+                for k in 0..WIDTH {
+                    let want = (x.0[k] as f64).powf(m as f64);
+                    let got = got.0[k] as f64;
+                    if want > 1e-6 {
+                        let error = (got - want).abs() / want;
+                        assert!(error < tolerance, "{}^{m}: {got} vs {want}", x.0[k]);
+                    } else {
+                        assert!(got <= 1.001e-6, "{}^{m}: {got} vs {want}", x.0[k]);
+                    }
+                }
+            }
+        }
     }
 
     #[test]

@@ -171,8 +171,9 @@ struct Bin {
     start: Vec<u32>,
 }
 
-/// Triangles per chunk of the setup stage.
-const CHUNK: usize = 8192;
+/// Triangles per chunk of the setup stage: a few chunks per thread, within
+/// these bounds (the image does not depend on it: draw order is kept).
+const CHUNK: [usize; 2] = [512, 8192];
 
 /// Polygons or vertices per parallel chunk of flat and Gouraud lighting.
 const LIGHT_CHUNK: usize = 1024;
@@ -342,7 +343,7 @@ impl<'a> Rasterizer<'a> {
         out.par_chunks_mut((w * TILE) as usize)
             .enumerate()
             .for_each(|(band, rows)| {
-                let mut raster = tile::TileRaster::new(TILE, this.samples.len());
+                let mut raster = tile::TileRaster::new(TILE, &this.samples);
                 let mut scratch = Scratch::default();
                 for tx in 0..tiles_x {
                     let k = (band as u32 * tiles_x + tx) as usize;
@@ -361,7 +362,7 @@ impl<'a> Rasterizer<'a> {
                         for &i in &bin.order[bin.start[k] as usize..bin.start[k + 1] as usize] {
                             let id = (b as u64) << 32 | i as u64;
                             let t = &bin.triangles[i as usize];
-                            raster.draw(t, id, x0 as i64, y0 as i64, &this.samples);
+                            raster.draw(t, id, x0 as i64, y0 as i64);
                         }
                     }
                     let tile = ([x0, y0], [tw, th]);
@@ -549,18 +550,22 @@ impl<'a> Rasterizer<'a> {
         let tiles_x = proj.width.div_ceil(TILE) as i64;
         let tiles_y = proj.height.div_ceil(TILE) as i64;
         let tile_fixed = TILE as i64 * setup::SUBPIXEL;
-        let chunks = self.mesh.triangles.len().div_ceil(CHUNK);
+        let n = self.mesh.triangles.len();
+        let chunk = n
+            .div_ceil(4 * rayon::current_num_threads())
+            .clamp(CHUNK[0], CHUNK[1]);
+        let chunks = n.div_ceil(chunk);
         self.bins.resize_with(chunks, Bin::default);
         let (clip, vertices, cull) = (&self.clip, &self.vertices, self.settings.cull_backfaces);
         self.bins
             .par_iter_mut()
-            .zip(self.mesh.triangles.par_chunks(CHUNK))
+            .zip(self.mesh.triangles.par_chunks(chunk))
             .enumerate()
-            .for_each(|(chunk, (bin, tris))| {
+            .for_each(|(index, (bin, tris))| {
                 bin.triangles.clear();
                 bin.table.clear();
                 for (k, t) in tris.iter().enumerate() {
-                    let id = (chunk * CHUNK + k) as u32;
+                    let id = (index * chunk + k) as u32;
                     let v = t.map(|i| vertices[i as usize]);
                     let c = || t.map(|i| clip[i as usize]);
                     setup::setup(&proj, v, c, id, cull, &mut bin.triangles, &mut bin.table);

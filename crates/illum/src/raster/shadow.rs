@@ -135,7 +135,7 @@ impl ShadowMap {
 
 /// The depth map of `mesh` seen through `projection`.
 fn render(mesh: &RasterMesh, projection: Projection, fov: f32, size: u32) -> View {
-    let mut raster = TileRaster::new(size, 1);
+    let mut raster = TileRaster::new(size, &[(SUBPIXEL / 2, SUBPIXEL / 2)]);
     raster.clear(size, size);
     let (mut tris, mut table) = (Vec::new(), Vec::new());
     for (id, t) in mesh.triangles.iter().enumerate() {
@@ -151,9 +151,8 @@ fn render(mesh: &RasterMesh, projection: Projection, fov: f32, size: u32) -> Vie
             &mut table,
         );
     }
-    let centre = (SUBPIXEL / 2, SUBPIXEL / 2);
     for (id, t) in tris.iter().enumerate() {
-        raster.draw(t, id as u64, 0, 0, &[centre]);
+        raster.draw(t, id as u64, 0, 0);
     }
     View {
         projection,

@@ -44,9 +44,9 @@ fn screen(c: [Vec4; 3], id: u32) -> Vec<ScreenTriangle> {
 fn coverage(tris: &[ScreenTriangle]) -> Vec<u32> {
     let mut count = vec![0u32; (W * W) as usize];
     for t in tris {
-        let mut r = TileRaster::new(W, 1);
+        let mut r = TileRaster::new(W, &[(128, 128)]);
         r.clear(W, W);
-        r.draw(t, 0, 0, 0, &[(128, 128)]);
+        r.draw(t, 0, 0, 0);
         for (i, c) in count.iter_mut().enumerate() {
             *c += r.seen(i).is_some() as u32;
         }
@@ -146,10 +146,10 @@ fn the_nearer_triangle_wins_in_either_order() {
         2,
     );
     for order in [[&near[0], &far[0]], [&far[0], &near[0]]] {
-        let mut r = TileRaster::new(W, 1);
+        let mut r = TileRaster::new(W, &[(128, 128)]);
         r.clear(W, W);
         for t in order {
-            r.draw(t, t.triangle as u64, 0, 0, &[(128, 128)]);
+            r.draw(t, t.triangle as u64, 0, 0);
         }
         // (20, 20) is inside both; (40, 35) only in the far one.
         assert_eq!(r.seen(20 * W as usize + 20), Some(1));
@@ -199,9 +199,9 @@ fn perspective_correct_interpolation_finds_the_point_the_camera_ray_hits() {
     let t = (-1.0 - ray.o.y) / ray.d.y; // the plane y = −1
     let want = ray.at(t);
     let error = |interpolation| {
-        let mut r = TileRaster::new(W, 1);
+        let mut r = TileRaster::new(W, &[(128, 128)]);
         r.clear(W, W);
-        r.draw(&tris[0], 0, 0, 0, &[(128, 128)]);
+        r.draw(&tris[0], 0, 0, 0);
         assert!(r.seen(pixel.1 * W as usize + pixel.0).is_some(), "covered");
         (point_of(&tris[0], &table, pixel, interpolation, p) - want).length()
     };

@@ -21,6 +21,10 @@ use super::{Fragment, Interpolation};
 pub struct TileRaster {
     /// Samples per pixel.
     spp: usize,
+    /// Where pixel p samples: p·256 + o for these offsets o, and their
+    /// least and greatest x and y.
+    offsets: Vec<(i64, i64)>,
+    offset_box: [i64; 4],
     width: u32,
     height: u32,
     /// Per sample: 1/w of the nearest triangle (0: none yet).
@@ -33,10 +37,22 @@ pub struct TileRaster {
 pub const NONE: u64 = u64::MAX;
 
 impl TileRaster {
-    pub fn new(side: u32, spp: usize) -> Self {
+    /// A tile of at most `side × side` pixels, each sampled at `offsets`
+    /// (in 1/256 pixel).
+    pub fn new(side: u32, offsets: &[(i64, i64)]) -> Self {
+        let spp = offsets.len();
         let n = (side * side) as usize * spp;
+        let xs = offsets.iter().map(|o| o.0);
+        let ys = offsets.iter().map(|o| o.1);
         Self {
             spp,
+            offsets: offsets.to_vec(),
+            offset_box: [
+                xs.clone().min().unwrap(),
+                xs.max().unwrap(),
+                ys.clone().min().unwrap(),
+                ys.max().unwrap(),
+            ],
             width: side,
             height: side,
             depth: vec![0.0; n],
@@ -70,10 +86,20 @@ impl TileRaster {
     }
 
     /// Draws triangle `t` under the id `id` into the tile whose top-left
-    /// pixel is (x0, y0); pixel p samples at p·256 + o for the offsets o
-    /// of `samples`.
-    pub fn draw(&mut self, t: &ScreenTriangle, id: u64, x0: i64, y0: i64, samples: &[(i64, i64)]) {
+    /// pixel is (x0, y0).
+    pub fn draw(&mut self, t: &ScreenTriangle, id: u64, x0: i64, y0: i64) {
         let (x, y) = (t.x.map(|v| v as i64), t.y.map(|v| v as i64));
+        // The pixels with a sample position inside the box, within the tile.
+        let [ox_min, ox_max, oy_min, oy_max] = self.offset_box;
+        let first = |lo: i64, o: i64| (lo - o + SUBPIXEL - 1).div_euclid(SUBPIXEL);
+        let last = |hi: i64, o: i64| (hi - o).div_euclid(SUBPIXEL);
+        let px0 = (first(x[0].min(x[1]).min(x[2]), ox_max) - x0).max(0);
+        let px1 = (last(x[0].max(x[1]).max(x[2]), ox_min) - x0).min(self.width as i64 - 1);
+        let py0 = (first(y[0].min(y[1]).min(y[2]), oy_max) - y0).max(0);
+        let py1 = (last(y[0].max(y[1]).max(y[2]), oy_min) - y0).min(self.height as i64 - 1);
+        if px0 > px1 || py0 > py1 {
+            return;
+        }
         let area = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
         debug_assert!(area > 0);
         // Edge k is opposite vertex k, from vertex k+1 to k+2:
@@ -90,43 +116,20 @@ impl TileRaster {
             )
         };
         let e = [edge(0), edge(1), edge(2)];
-        // The pixels with a sample position inside the box, within the tile.
-        let min = |v: &[i64; 3]| *v.iter().min().unwrap();
-        let max = |v: &[i64; 3]| *v.iter().max().unwrap();
-        let (ox_min, ox_max) = (
-            samples.iter().map(|s| s.0).min().unwrap(),
-            samples.iter().map(|s| s.0).max().unwrap(),
-        );
-        let (oy_min, oy_max) = (
-            samples.iter().map(|s| s.1).min().unwrap(),
-            samples.iter().map(|s| s.1).max().unwrap(),
-        );
-        let first = |lo: i64, o: i64| (lo - o + SUBPIXEL - 1).div_euclid(SUBPIXEL);
-        let last = |hi: i64, o: i64| (hi - o).div_euclid(SUBPIXEL);
-        let px0 = (first(min(&x), ox_max) - x0).max(0);
-        let px1 = (last(max(&x), ox_min) - x0).min(self.width as i64 - 1);
-        let py0 = (first(min(&y), oy_max) - y0).max(0);
-        let py1 = (last(max(&y), oy_min) - y0).min(self.height as i64 - 1);
-        if px0 > px1 || py0 > py1 {
-            return;
-        }
-        // 1/w = Σ_k E_k (1/w_k) / A is affine on the screen: its value at
-        // a sample and its step per pixel, in f64 (the inside test stays
-        // exact in integers).
+        // 1/w = Σ_k E_k(p) (1/w_k) / A is affine on the screen, d_x p_x +
+        // d_y p_y + d_c, in f64 (the inside test stays exact in integers).
         let inv_area = 1.0 / area as f64;
-        let depth_at = |sx: i64, sy: i64| {
+        let plane = |f: fn(&(i64, i64, i64, i64)) -> i64| {
             (0..3)
-                .map(|k| (e[k].0 * sx + e[k].1 * sy + e[k].2) as f64 * t.inv_w[k] as f64)
+                .map(|k| f(&e[k]) as f64 * t.inv_w[k] as f64)
                 .sum::<f64>()
                 * inv_area
         };
+        let (d_x, d_y, d_c) = (plane(|e| e.0), plane(|e| e.1), plane(|e| e.2));
         let step = e.map(|(a, ..)| a * SUBPIXEL);
-        let depth_step = (0..3)
-            .map(|k| step[k] as f64 * t.inv_w[k] as f64)
-            .sum::<f64>()
-            * inv_area;
         let width = (px1 - px0 + 1) as usize;
-        for (s, &(ox, oy)) in samples.iter().enumerate() {
+        for s in 0..self.spp {
+            let (ox, oy) = self.offsets[s];
             for py in py0..=py1 {
                 let (sx, sy) = ((x0 + px0) * SUBPIXEL + ox, (y0 + py) * SUBPIXEL + oy);
                 // Biased edge values at the row's first sample: all ≥ 0 inside.
@@ -135,7 +138,8 @@ impl TileRaster {
                     continue;
                 };
                 let row = (py as usize * self.width as usize + px0 as usize) * self.spp + s;
-                let depth0 = depth_at(sx, sy);
+                let depth0 = d_x * sx as f64 + d_y * sy as f64 + d_c;
+                let depth_step = d_x * SUBPIXEL as f64;
                 if self.spp == 1 {
                     self.test(id, row, 1, first, last, depth0, depth_step);
                 } else {
@@ -219,6 +223,13 @@ pub fn fragment(
 /// outside the triangle is visited.
 #[inline]
 fn span(w: [i64; 3], step: [i64; 3], width: usize) -> Option<(usize, usize)> {
+    if width <= 4 {
+        // Few pixels (small triangles): test each, no division needed.
+        let inside = |i: usize| (0..3).all(|k| w[k] + i as i64 * step[k] >= 0);
+        let first = (0..width).find(|&i| inside(i))?;
+        let last = (first..width).rev().find(|&i| inside(i))?;
+        return Some((first, last));
+    }
     let (mut first, mut last) = (0i64, width as i64 - 1);
     for k in 0..3 {
         let (w, s) = (w[k], step[k]);
