@@ -163,9 +163,24 @@ impl TileRaster {
         depth0: f64,
         step: f64,
     ) {
-        for i in first..=last {
-            let slot = row + i * stride;
-            let depth = (depth0 + i as f64 * step) as f32;
+        let start = depth0 + first as f64 * step;
+        if stride == 1 {
+            // Contiguous samples: without branches, so that it vectorizes.
+            let range = row + first..row + last + 1;
+            let samples = self.depth[range.clone()]
+                .iter_mut()
+                .zip(&mut self.seen[range]);
+            for (k, (d, s)) in samples.enumerate() {
+                let depth = (start + k as i32 as f64 * step) as f32;
+                let nearer = depth > *d;
+                *d = if nearer { depth } else { *d };
+                *s = if nearer { id } else { *s };
+            }
+            return;
+        }
+        for k in 0..=last - first {
+            let slot = row + (first + k) * stride;
+            let depth = (start + k as i32 as f64 * step) as f32;
             if depth > self.depth[slot] {
                 self.depth[slot] = depth;
                 self.seen[slot] = id;
