@@ -3,18 +3,28 @@
 for the render's noise (as Mitsuba's own render tests do, with replicas
 instead of a variance image).
 
-Usage: pixel-test.py REFERENCE.exr RENDER_1.exr RENDER_2.exr ... [--alpha A]
+Usage: pixel-test.py REFERENCE.exr RENDER_1.exr RENDER_2.exr ...
+           [--ref-spp-ratio R [--ref-noise OTHER_1.exr OTHER_2.exr ...]]
+           [--alpha A]
 
 The renders are K independent renders of the same scene (different seeds).
 Per pixel and channel: the mean of the K renders, its standard error
 s/sqrt(K), and z = (mean - reference) / standard error, with the
-reference's own noise estimated from the renders' noise scaled by the spp
-ratio given with --ref-spp-ratio (reference spp / render spp; default: the
-reference's noise is neglected). Prints the share of |z| above 3 and 4
-against what a normal distribution gives, the mean of z^2 (1 if the
-estimator is unbiased and the noise model right), and the Holm-Bonferroni
-verdict at level alpha on the two-sided p-values of t-statistics with K-1
-degrees of freedom. Exits 1 when the test rejects.
+reference's own noise added: its variance is the per-pixel variance of
+single renders divided by R (reference spp / those renders' spp). By
+default those renders are the tested ones; --ref-noise gives renders made
+the way the reference was (its renderer and sampler, at 1/R of its spp).
+That matters at edges: a renderer whose pixel positions are stratified has
+far less noise there than one that samples them independently, so its own
+variance would understate an independently sampled reference's.
+
+Prints the share of |z| above 3 and 4 against what a normal distribution
+gives, the mean of z^2 (1 if the estimator is unbiased and the noise model
+right), and the global verdict at level alpha: Holm-Bonferroni's first
+step, smallest p times the number of tests below alpha, on the two-sided
+p-values of t-statistics with min(K, K_ref) - 1 degrees of freedom (the
+conservative choice for the Welch statistic). Exits 1 when the test
+rejects.
 
 Needs numpy and OpenEXR (the Mitsuba peer's venv has both).
 """
@@ -72,30 +82,37 @@ def main():
     ap.add_argument("renders", nargs="+")
     ap.add_argument("--alpha", type=float, default=0.01)
     ap.add_argument("--ref-spp-ratio", type=float, default=0.0)
+    ap.add_argument("--ref-noise", nargs="+", default=None)
     a = ap.parse_args()
     ref = read(a.reference)
     runs = np.stack([read(p) for p in a.renders])
     k = runs.shape[0]
     if k < 3:
         sys.exit("need at least 3 renders")
+    if a.ref_noise and a.ref_spp_ratio <= 0:
+        sys.exit("--ref-noise needs --ref-spp-ratio")
     mean = runs.mean(axis=0)
     var = runs.var(axis=0, ddof=1) / k
+    dof = k - 1
     if a.ref_spp_ratio > 0:
-        var = var + runs.var(axis=0, ddof=1) / a.ref_spp_ratio
+        others = np.stack([read(p) for p in a.ref_noise]) if a.ref_noise else runs
+        if others.shape[0] < 3:
+            sys.exit("need at least 3 renders for the reference's noise")
+        var = var + others.var(axis=0, ddof=1) / a.ref_spp_ratio
+        dof = min(dof, others.shape[0] - 1)
     ok = var > 0
     z = np.where(ok, (mean - ref) / np.sqrt(np.where(ok, var, 1)), 0.0)[ok]
     n = z.size
-    p = np.clip(2.0 * t_sf(np.abs(z), k - 1), 0, 1)
+    p = np.clip(2.0 * t_sf(np.abs(z), dof), 0, 1)
     order = np.sort(p)
-    holm = order * (n - np.arange(n))
-    reject = bool(np.any(holm < a.alpha))
+    reject = bool(order[0] * n < a.alpha)
     share = lambda s: float(np.mean(np.abs(z) > s))
-    print(f"pixels x channels tested: {n} (K = {k} renders)")
-    print(f"|z| > 3: {share(3):.4%}   (normal: 0.27%, t({k - 1}): {float(np.mean(2 * t_sf(np.full(1, 3.0), k - 1))):.2%})")
+    print(f"pixels x channels tested: {n} (K = {k} renders, {dof} degrees of freedom)")
+    print(f"|z| > 3: {share(3):.4%}   (normal: 0.27%, t({dof}): {float(np.mean(2 * t_sf(np.full(1, 3.0), dof))):.2%})")
     print(f"|z| > 4: {share(4):.4%}   (normal: 0.0063%)")
-    print(f"mean z^2: {float(np.mean(z * z)):.3f}   (t({k - 1}) expects {(k - 1) / (k - 3):.3f})")
+    print(f"mean z^2: {float(np.mean(z * z)):.3f}   (t({dof}) expects at most {dof / (dof - 2):.3f})")
     print(f"mean z: {float(np.mean(z)):+.4f}   (standard error {1 / math.sqrt(n):.4f})")
-    print(f"smallest p: {float(order[0]):.3g}; Holm-Bonferroni at alpha {a.alpha}: {'REJECT' if reject else 'pass'}")
+    print(f"smallest p: {float(order[0]):.3g} (x {n} tests = {float(order[0]) * n:.3g}); Holm-Bonferroni at alpha {a.alpha}: {'REJECT' if reject else 'pass'}")
     sys.exit(1 if reject else 0)
 
 
