@@ -16,12 +16,16 @@ use glam::Vec3;
 use super::{Ray, gamma};
 
 /// Per-ray constants of the watertight test: the axis permutation
-/// (kx, ky, kz) and the shear (Sx, Sy, Sz).
+/// (kx, ky, kz) and the shear (Sx, Sy, Sz), as the three rows that map a
+/// point p relative to the origin to its sheared coordinates: x' = p·X =
+/// p_kx − Sx p_kz, y' = p·Y = p_ky − Sy p_kz, z' = p·Z = Sz p_kz. The rows
+/// hold only 1, −S and 0, so the dot products round exactly as the
+/// permuted formulas do (the zero terms add exact zeros), without indexing
+/// by a run-time axis.
 #[derive(Clone, Copy, Debug)]
 pub struct RayPrecomp {
     pub o: Vec3,
-    k: [usize; 3],
-    s: [f32; 3],
+    rows: [Vec3; 3],
 }
 
 impl RayPrecomp {
@@ -41,10 +45,19 @@ impl RayPrecomp {
             std::mem::swap(&mut kx, &mut ky);
         }
         let dz = ray.d[kz];
+        let unit = |k: usize, v: f32| {
+            let mut r = Vec3::ZERO;
+            r[k] = v;
+            r
+        };
+        let row = |k: usize| {
+            let mut r = unit(k, 1.0);
+            r[kz] = -(ray.d[k] / dz);
+            r
+        };
         Self {
             o: ray.o,
-            k: [kx, ky, kz],
-            s: [ray.d[kx] / dz, ray.d[ky] / dz, 1.0 / dz],
+            rows: [row(kx), row(ky), unit(kz, 1.0 / dz)],
         }
     }
 }
@@ -75,14 +88,13 @@ fn owns_edge(ax: f32, ay: f32, bx: f32, by: f32, positive: bool) -> bool {
 /// Both faces are hit (no culling).
 #[inline]
 pub fn intersect_triangle(r: &RayPrecomp, p: &[Vec3; 3], t_max: f32) -> Option<TriangleHit> {
-    let [kx, ky, kz] = r.k;
-    let [sx, sy, sz] = r.s;
+    let [rx, ry, rz] = r.rows;
     let a = p[0] - r.o;
     let b = p[1] - r.o;
     let c = p[2] - r.o;
-    let (ax, ay) = (a[kx] - sx * a[kz], a[ky] - sy * a[kz]);
-    let (bx, by) = (b[kx] - sx * b[kz], b[ky] - sy * b[kz]);
-    let (cx, cy) = (c[kx] - sx * c[kz], c[ky] - sy * c[kz]);
+    let (ax, ay) = (a.dot(rx), a.dot(ry));
+    let (bx, by) = (b.dot(rx), b.dot(ry));
+    let (cx, cy) = (c.dot(rx), c.dot(ry));
     let mut u = cx * by - cy * bx;
     let mut v = ax * cy - ay * cx;
     let mut w = bx * ay - by * ax;
@@ -110,7 +122,7 @@ pub fn intersect_triangle(r: &RayPrecomp, p: &[Vec3; 3], t_max: f32) -> Option<T
             return None;
         }
     }
-    let (az, bz, cz) = (sz * a[kz], sz * b[kz], sz * c[kz]);
+    let (az, bz, cz) = (a.dot(rz), b.dot(rz), c.dot(rz));
     let t_scaled = u * az + v * bz + w * cz;
     if det < 0.0 {
         if t_scaled >= 0.0 || t_scaled <= t_max * det {
