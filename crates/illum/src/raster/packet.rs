@@ -159,3 +159,38 @@ fn radiance(packets: &Packets, p: V3<F8>, n: V3<F8>, material: u32) -> [F8; 3] {
         shown(l[2], emission[2]),
     ]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_support::{Rng, scene};
+
+    #[test]
+    fn the_wide_and_the_baseline_instructions_give_the_same_bits() {
+        // `dispatch` runs the AVX2 build where the processor has it; the
+        // lanes use no fused or approximate instructions, so it must agree
+        // with the baseline build bit for bit.
+        let s = scene(
+            "[camera]\neye = [0, 1, 3]\nlook_at = [0, 0, 0]\nresolution = [8, 8]\n\
+             [[material]]\nname = \"m\"\nmodel = \"phong\"\nexponent = 17.5\n\
+             [[light]]\ntype = \"point\"\nposition = [-2, 2.5, 2]\nintensity = 1\n\
+             [[light]]\ntype = \"spot\"\nposition = [0, 3, 0]\nlook_at = [0, 0, 0]\nintensity = 4\nexponent = 3\n\
+             [[light]]\ntype = \"directional\"\ndirection = [-1, -0.5, -0.3]\nirradiance = 0.7\n\
+             [[shape]]\ntype = \"sphere\"\ncenter = [0, 0, 0]\nradius = 1\nmaterial = \"m\"\n",
+        );
+        let packets =
+            Packets::new(s.camera.eye, &s.materials, &s.lights, &s.ambient).expect("delta lights");
+        let mut rng = Rng::new(5);
+        for _ in 0..500 {
+            let points: Vec<Vec3> = (0..2 * WIDTH).map(|_| rng.vec3(-1.5, 1.5)).collect();
+            let p = V3::from_fn(|i| points[i]);
+            let n = V3::from_fn(|i| points[WIDTH + i]);
+            let (a, b) = (dispatch(&packets, p, n, 0), radiance(&packets, p, n, 0));
+            for c in 0..3 {
+                for i in 0..WIDTH {
+                    assert_eq!(a[c].0[i].to_bits(), b[c].0[i].to_bits());
+                }
+            }
+        }
+    }
+}
