@@ -67,17 +67,26 @@ fn render_without_a_scene_writes_the_default_scene_to_illum_png() {
 
 #[test]
 fn every_scene_in_scenes_renders_without_non_finite_pixels() {
+    // Each scene with its own renderer, and with the rasterizer in each of
+    // the three shading methods (the scenes hold every lighting model and
+    // light type between them).
     let dir = workdir("scenes");
     let mut count = 0;
     let folders = [scenes_dir(), scenes_dir().join("validation")];
+    let ways: [&[&str]; 4] = [
+        &[],
+        &["--renderer", "raster", "--shading", "flat"],
+        &["--renderer", "raster", "--shading", "gouraud"],
+        &["--renderer", "raster", "--shading", "phong"],
+    ];
     for entry in folders.iter().flat_map(|f| std::fs::read_dir(f).unwrap()) {
         let path = entry.unwrap().path();
         if path.extension().is_none_or(|e| e != "toml") {
             continue;
         }
-        let out = dir.join(path.file_stem().unwrap()).with_extension("pfm");
-        let o = illum(
-            &[
+        for way in ways {
+            let out = dir.join(path.file_stem().unwrap()).with_extension("pfm");
+            let mut args = vec![
                 "render",
                 path.to_str().unwrap(),
                 "--res",
@@ -86,18 +95,16 @@ fn every_scene_in_scenes_renders_without_non_finite_pixels() {
                 "1",
                 "-o",
                 out.to_str().unwrap(),
-            ],
-            &dir,
-        );
-        assert!(o.status.success(), "{}: {}", path.display(), stderr(&o));
-        let v = pfm_values(&out);
-        assert_eq!(v.len(), 48 * 48 * 3);
-        assert!(
-            v.iter().all(|x| x.is_finite() && *x >= 0.0),
-            "{}",
-            path.display()
-        );
-        assert!(v.iter().any(|&x| x > 0.0), "{} is black", path.display());
+            ];
+            args.extend_from_slice(way);
+            let o = illum(&args, &dir);
+            let what = format!("{} {}", path.display(), way.join(" "));
+            assert!(o.status.success(), "{what}: {}", stderr(&o));
+            let v = pfm_values(&out);
+            assert_eq!(v.len(), 48 * 48 * 3);
+            assert!(v.iter().all(|x| x.is_finite() && *x >= 0.0), "{what}");
+            assert!(v.iter().any(|&x| x > 0.0), "{what} is black");
+        }
         count += 1;
     }
     assert!(count >= 2, "found only {count} scenes");

@@ -18,6 +18,7 @@
 //! barycentrics per sample, and shading of what each sample sees. The
 //! image is the same for any number of threads.
 
+mod corners;
 pub mod mesh;
 mod packet;
 pub mod setup;
@@ -31,6 +32,7 @@ use std::time::Instant;
 use glam::{Vec2, Vec3, Vec4};
 use rayon::prelude::*;
 
+use corners::{CornerCache, Corners};
 pub use mesh::{Polygon, RasterMesh, uv_sphere};
 use packet::{Packets, ShadePoint};
 use setup::{Projection, ScreenTriangle, ScreenVertex};
@@ -148,15 +150,6 @@ pub struct Rasterizer<'a> {
     bins: Vec<Bin>,
 }
 
-/// The per-sample result of visibility: the scene triangle seen and the
-/// barycentric weights of its vertices 1 and 2.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Fragment {
-    triangle: u32,
-    b1: f32,
-    b2: f32,
-}
-
 /// Triangles set up in one chunk of the scene, sorted by tile.
 #[derive(Default)]
 struct Bin {
@@ -179,11 +172,14 @@ const CHUNK: [usize; 2] = [512, 8192];
 const LIGHT_CHUNK: usize = 1024;
 
 /// Per-thread buffers of the resolve stage: the points the visible samples
-/// show and their radiance.
+/// show, their radiance, and the triangles set up for interpolating vertex
+/// colours (Gouraud) or positions and normals (Phong).
 #[derive(Default)]
 struct Scratch {
     points: Vec<ShadePoint>,
     radiance: Vec<Rgb>,
+    colours: CornerCache<3>,
+    surfaces: CornerCache<6>,
 }
 
 impl<'a> Rasterizer<'a> {
@@ -383,22 +379,50 @@ impl<'a> Rasterizer<'a> {
     ) {
         // The radiance of every covered sample, in sample order.
         scratch.radiance.clear();
+        // Triangles set up for interpolation are kept while they cover
+        // several samples on average; a mesh about as fine as the pixels
+        // sets up every sample's triangle afresh (the same values either way).
+        let samples = self.projection.width as usize * self.projection.height as usize;
+        let cached = self.mesh.triangles.len() * 4 < samples * self.samples.len();
         let tile = ([x0, y0], [tw, th]);
-        let interpolation = self.settings.interpolation;
         match self.settings.shading {
-            ShadingMode::Flat => self.each_seen(raster, tile, |_, _, _, t| {
+            ShadingMode::Flat => self.each_seen(raster, tile, |_, _, _, _, t| {
                 let polygon = self.mesh.triangle_polygon[t.triangle as usize];
                 scratch.radiance.push(self.colours[polygon as usize]);
             }),
-            ShadingMode::Gouraud => self.each_seen(raster, tile, |sx, sy, bin, t| {
-                let f = tile::fragment(t, &bin.table, sx, sy, interpolation);
-                scratch.radiance.push(self.gouraud(&f));
+            ShadingMode::Gouraud => self.each_seen(raster, tile, |sx, sy, id, bin, t| {
+                let colours = |v: usize| self.colours[v].to_array();
+                let [r, g, b] = if cached {
+                    scratch
+                        .colours
+                        .get(id, || self.corners(id, bin, t, colours))
+                        .at(sx, sy)
+                } else {
+                    self.corners(id, bin, t, colours).at(sx, sy)
+                };
+                scratch.radiance.push(Rgb::new(r, g, b));
             }),
             ShadingMode::Phong => {
                 scratch.points.clear();
-                self.each_seen(raster, tile, |sx, sy, bin, t| {
-                    let f = tile::fragment(t, &bin.table, sx, sy, interpolation);
-                    scratch.points.push(self.phong_point(&f));
+                self.each_seen(raster, tile, |sx, sy, id, bin, t| {
+                    let surface = |v: usize| {
+                        let (p, n) = (self.mesh.positions[v], self.mesh.normals[v]);
+                        [p.x, p.y, p.z, n.x, n.y, n.z]
+                    };
+                    let ([px, py, pz, nx, ny, nz], material) = if cached {
+                        let c = scratch
+                            .surfaces
+                            .get(id, || self.corners(id, bin, t, surface));
+                        (c.at(sx, sy), c.tag)
+                    } else {
+                        let c = self.corners(id, bin, t, surface);
+                        (c.at(sx, sy), c.tag)
+                    };
+                    scratch.points.push(ShadePoint {
+                        p: Vec3::new(px, py, pz),
+                        n: Vec3::new(nx, ny, nz),
+                        material,
+                    });
                 });
                 scratch.radiance.resize(scratch.points.len(), Rgb::BLACK);
                 self.shade_points(&scratch.points, &mut scratch.radiance);
@@ -476,13 +500,13 @@ impl<'a> Rasterizer<'a> {
         self.colours = colours;
     }
 
-    /// Calls `f` with the fixed-point position, the bin and the screen
-    /// triangle of every covered sample of the tile, in sample order.
+    /// Calls `f` with the fixed-point position, the id, the bin and the
+    /// screen triangle of every covered sample of the tile, in sample order.
     fn each_seen<'b>(
         &'b self,
         raster: &tile::TileRaster,
         ([x0, y0], [tw, th]): ([u32; 2], [u32; 2]),
-        mut f: impl FnMut(i64, i64, &'b Bin, &'b ScreenTriangle),
+        mut f: impl FnMut(i64, i64, u64, &'b Bin, &'b ScreenTriangle),
     ) {
         let mut s = 0;
         for py in 0..th as i64 {
@@ -497,6 +521,7 @@ impl<'a> Rasterizer<'a> {
                         f(
                             x + ox,
                             y + oy,
+                            id,
                             bin,
                             &bin.triangles[(id & 0xffff_ffff) as usize],
                         );
@@ -507,30 +532,23 @@ impl<'a> Rasterizer<'a> {
         }
     }
 
-    /// The radiance a Gouraud fragment shows: the vertex colours
-    /// interpolated.
+    /// Screen triangle `t` (id `id`, in `bin`) set up to interpolate the
+    /// values `of` each vertex of its scene triangle, tagged with its
+    /// material.
     #[inline]
-    fn gouraud(&self, f: &Fragment) -> Rgb {
-        let [i0, i1, i2] = self.mesh.triangles[f.triangle as usize].map(|v| v as usize);
-        let c = &self.colours;
-        (1.0 - f.b1 - f.b2) * c[i0] + f.b1 * c[i1] + f.b2 * c[i2]
-    }
-
-    /// What a Phong fragment shows: the interpolated world position and
-    /// the interpolated normal (normalized when shaded).
-    #[inline]
-    fn phong_point(&self, f: &Fragment) -> ShadePoint {
+    fn corners<const N: usize>(
+        &self,
+        id: u64,
+        bin: &Bin,
+        t: &ScreenTriangle,
+        of: impl Fn(usize) -> [f32; N],
+    ) -> Corners<N> {
         let mesh = &self.mesh;
-        let [i0, i1, i2] = mesh.triangles[f.triangle as usize].map(|v| v as usize);
-        let b0 = 1.0 - f.b1 - f.b2;
-        let p = b0 * mesh.positions[i0] + f.b1 * mesh.positions[i1] + f.b2 * mesh.positions[i2];
-        let n = b0 * mesh.normals[i0] + f.b1 * mesh.normals[i1] + f.b2 * mesh.normals[i2];
-        let polygon = mesh.triangle_polygon[f.triangle as usize];
-        ShadePoint {
-            p,
-            n,
-            material: mesh.polygons[polygon as usize].material,
-        }
+        let vertices = mesh.triangles[t.triangle as usize].map(|v| of(v as usize));
+        let polygon = mesh.triangle_polygon[t.triangle as usize];
+        let material = mesh.polygons[polygon as usize].material;
+        let interpolation = self.settings.interpolation;
+        Corners::new(id, t, &bin.table, interpolation, vertices, material)
     }
 
     /// Vertex transform, clipping, setup and binning, in parallel chunks of

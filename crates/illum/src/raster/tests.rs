@@ -167,8 +167,9 @@ fn point_of(
     p: [Vec3; 3],
 ) -> Vec3 {
     let centre = |v: usize| v as i64 * 256 + 128;
-    let f = super::tile::fragment(t, table, centre(pixel.0), centre(pixel.1), interpolation);
-    (1.0 - f.b1 - f.b2) * p[0] + f.b1 * p[1] + f.b2 * p[2]
+    let positions = p.map(|v| v.to_array());
+    let corners = super::corners::Corners::new(0, t, table, interpolation, positions, 0);
+    Vec3::from_array(corners.at(centre(pixel.0), centre(pixel.1)))
 }
 
 #[test]

@@ -9,14 +9,10 @@
 //! b_x > a_x) or a left edge (b_y < a_y): of two triangles sharing the
 //! edge, exactly one draws it. Depth is the interpolated 1/w (affine on
 //! the screen), the larger nearer, ties kept by the first drawn.
-//! Barycentrics are found afterwards, only for the samples that stay
-//! visible ([`fragment`]): E_k / A, or perspective-correct, each weighted
-//! by its vertex's 1/w and renormalized.
+//! Attributes are interpolated afterwards, only at the samples that stay
+//! visible ([`super::corners`]).
 
-use glam::Vec3;
-
-use super::setup::{IDENTITY, SUBPIXEL, SWAPPED, ScreenTriangle};
-use super::{Fragment, Interpolation};
+use super::setup::{SUBPIXEL, ScreenTriangle};
 
 pub struct TileRaster {
     /// Samples per pixel.
@@ -186,50 +182,6 @@ impl TileRaster {
                 self.seen[slot] = id;
             }
         }
-    }
-}
-
-/// What triangle `t` shows at the fixed-point sample position (sx, sy):
-/// the scene triangle and its barycentrics b1, b2 there (`table` holds the
-/// weights of clipped triangles).
-#[inline]
-pub fn fragment(
-    t: &ScreenTriangle,
-    table: &[[Vec3; 3]],
-    sx: i64,
-    sy: i64,
-    interpolation: Interpolation,
-) -> Fragment {
-    let (x, y) = (t.x.map(|v| v as i64), t.y.map(|v| v as i64));
-    let e = [0, 1, 2].map(|k| {
-        let (a, b) = ((k + 1) % 3, (k + 2) % 3);
-        ((x[b] - x[a]) * (sy - y[a]) - (y[b] - y[a]) * (sx - x[a])) as f32
-    });
-    let b = match interpolation {
-        Interpolation::Perspective => {
-            let f = [0, 1, 2].map(|k| e[k] * t.inv_w[k]);
-            let inv = 1.0 / (f[0] + f[1] + f[2]);
-            f.map(|v| v * inv)
-        }
-        Interpolation::Screen => {
-            let area = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
-            let inv = 1.0 / area as f32;
-            e.map(|v| v * inv)
-        }
-    };
-    let [b1, b2] = match t.weights {
-        IDENTITY => [b[1], b[2]],
-        SWAPPED => [b[2], b[1]],
-        i => {
-            let w = &table[i as usize];
-            let orig = b[0] * w[0] + b[1] * w[1] + b[2] * w[2];
-            [orig.y, orig.z]
-        }
-    };
-    Fragment {
-        triangle: t.triangle,
-        b1,
-        b2,
     }
 }
 

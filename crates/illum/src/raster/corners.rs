@@ -1,0 +1,123 @@
+//! Per-vertex values interpolated at the samples a screen triangle covers,
+//! set up once per triangle:
+//!
+//! v(p) = Σ_k f_k(p) v_k / Σ_k f_k(p),  f_k(p) = E_k(p) · q_k,
+//!
+//! with E_k the edge function opposite screen vertex k (exact, in the
+//! fixed-point screen coordinates), q_k = 1/w_k for perspective-correct
+//! interpolation or 1 for screen-linear (then Σ E_k = A and f_k / Σ f = the
+//! screen barycentrics), and v_k the value at screen vertex k: for a
+//! triangle cut by clipping, the scene triangle's values blended with the
+//! corner's weights.
+
+use super::Interpolation;
+use super::setup::{IDENTITY, SWAPPED, ScreenTriangle};
+use super::tile::NONE;
+use glam::Vec3;
+
+/// A screen triangle ready to interpolate N values per vertex.
+#[derive(Clone, Copy, Debug)]
+pub struct Corners<const N: usize> {
+    id: u64,
+    /// E_k(p) = a p_x + b p_y + c, as (a, b, c).
+    edges: [[i64; 3]; 3],
+    q: [f32; 3],
+    values: [[f32; N]; 3],
+    /// What all the triangle's samples share (the material).
+    pub tag: u32,
+}
+
+impl<const N: usize> Corners<N> {
+    /// Sets up screen triangle `t` (with id `id`; `table` holds the
+    /// weights of clipped triangles) for the scene triangle's vertex values
+    /// `scene`.
+    #[inline]
+    pub fn new(
+        id: u64,
+        t: &ScreenTriangle,
+        table: &[[Vec3; 3]],
+        interpolation: Interpolation,
+        scene: [[f32; N]; 3],
+        tag: u32,
+    ) -> Self {
+        let (x, y) = (t.x.map(|v| v as i64), t.y.map(|v| v as i64));
+        let edges = [0, 1, 2].map(|k| {
+            let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+            let (dx, dy) = (x[b] - x[a], y[b] - y[a]);
+            [-dy, dx, dy * x[a] - dx * y[a]]
+        });
+        let q = match interpolation {
+            Interpolation::Perspective => t.inv_w,
+            Interpolation::Screen => [1.0; 3],
+        };
+        let values = match t.weights {
+            IDENTITY => scene,
+            SWAPPED => [scene[0], scene[2], scene[1]],
+            // A clipped corner: the scene values blended with its weights.
+            i => table[i as usize].map(|w| {
+                let mut v = [0.0; N];
+                for (j, v) in v.iter_mut().enumerate() {
+                    *v = w.x * scene[0][j] + w.y * scene[1][j] + w.z * scene[2][j];
+                }
+                v
+            }),
+        };
+        Self {
+            id,
+            edges,
+            q,
+            values,
+            tag,
+        }
+    }
+
+    /// The values at the fixed-point sample position (sx, sy).
+    #[inline]
+    pub fn at(&self, sx: i64, sy: i64) -> [f32; N] {
+        let f: [f32; 3] = [0, 1, 2].map(|k| {
+            (self.edges[k][0] * sx + self.edges[k][1] * sy + self.edges[k][2]) as f32 * self.q[k]
+        });
+        let inv = 1.0 / (f[0] + f[1] + f[2]);
+        let mut out = [0.0; N];
+        for (j, o) in out.iter_mut().enumerate() {
+            *o = (f[0] * self.values[0][j] + f[1] * self.values[1][j] + f[2] * self.values[2][j])
+                * inv;
+        }
+        out
+    }
+}
+
+/// Set-up triangles by id, direct-mapped: a tile's samples come back to the
+/// same few triangles row after row.
+pub struct CornerCache<const N: usize> {
+    slots: Vec<Corners<N>>,
+}
+
+const SLOTS: usize = 64;
+
+impl<const N: usize> Default for CornerCache<N> {
+    fn default() -> Self {
+        let empty = Corners {
+            id: NONE,
+            edges: [[0; 3]; 3],
+            q: [0.0; 3],
+            values: [[0.0; N]; 3],
+            tag: 0,
+        };
+        Self {
+            slots: vec![empty; SLOTS],
+        }
+    }
+}
+
+impl<const N: usize> CornerCache<N> {
+    /// The triangle `id`, set up by `make` unless it is in the cache.
+    #[inline]
+    pub fn get(&mut self, id: u64, make: impl FnOnce() -> Corners<N>) -> &Corners<N> {
+        let slot = &mut self.slots[((id ^ (id >> 29)) as usize) % SLOTS];
+        if slot.id != id {
+            *slot = make();
+        }
+        slot
+    }
+}
