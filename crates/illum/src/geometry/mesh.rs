@@ -38,16 +38,17 @@ impl Mesh {
         (p1 - p0).cross(p2 - p0).normalize_or_zero()
     }
 
-    /// The shading normal at barycentric weights `b` of triangle `i`: the
-    /// interpolated vertex normal where the mesh has them, else the face normal.
-    pub fn shading_normal(&self, i: usize, b: [f32; 3]) -> Vec3 {
+    /// The shading normal at barycentric weights `b` of triangle `i`, whose
+    /// face normal is `face`: the interpolated vertex normal where the mesh
+    /// has them, else the face normal.
+    pub fn shading_normal(&self, i: usize, b: [f32; 3], face: Vec3) -> Vec3 {
         match &self.normals {
             Some(n) => {
                 let [i0, i1, i2] = self.indices[i];
                 let v = b[0] * n[i0 as usize] + b[1] * n[i1 as usize] + b[2] * n[i2 as usize];
-                v.try_normalize().unwrap_or_else(|| self.face_normal(i))
+                v.try_normalize().unwrap_or(face)
             }
-            None => self.face_normal(i),
+            None => face,
         }
     }
 

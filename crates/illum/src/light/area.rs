@@ -30,6 +30,8 @@ pub enum Emitter {
     /// to their areas.
     Triangles {
         triangles: Vec<[Vec3; 3]>,
+        /// Each triangle's unit normal.
+        normals: Vec<Vec3>,
         by_area: Distribution1D,
         area: f32,
     },
@@ -49,6 +51,10 @@ impl Emitter {
         let area = areas.iter().map(|&a| a as f64).sum::<f64>() as f32;
         Some(Self::Triangles {
             by_area: Distribution1D::new(areas)?,
+            normals: triangles
+                .iter()
+                .map(|[p0, p1, p2]| (*p1 - *p0).cross(*p2 - *p0).normalize_or_zero())
+                .collect(),
             triangles,
             area,
         })
@@ -86,6 +92,7 @@ impl AreaLight {
         match &*self.shape {
             Emitter::Triangles {
                 triangles,
+                normals,
                 by_area,
                 area,
             } => {
@@ -96,7 +103,7 @@ impl AreaLight {
                 let s = ux.sqrt();
                 AreaPoint {
                     y: p0 + s * (1.0 - u.y) * (p1 - p0) + s * u.y * (p2 - p0),
-                    n: (p1 - p0).cross(p2 - p0).normalize_or_zero(),
+                    n: normals[i],
                     pdf_area: 1.0 / area,
                 }
             }

@@ -365,7 +365,7 @@ impl Scene {
                 let p = b0 * p0 + b1 * p1 + b2 * p2;
                 let p_error = gamma(7) * ((b0 * p0).abs() + (b1 * p1).abs() + (b2 * p2).abs());
                 let ng = m.face_normal(i);
-                let ns = m.shading_normal(i, hit.b);
+                let ns = m.shading_normal(i, hit.b, ng);
                 (p, p_error, ng, if ns.dot(ng) < 0.0 { -ns } else { ns })
             }
             Geometry::Sphere(s) => {
