@@ -315,6 +315,7 @@ fn uv_sphere(ntris: u32) -> Mesh {
         normals: None,
         indices,
         polygons: None,
+        smoothing: None,
     }
 }
 

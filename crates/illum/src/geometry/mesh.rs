@@ -15,6 +15,10 @@ pub struct Mesh {
     /// `None`: each triangle is its own polygon. Flat shading gives a
     /// polygon one colour.
     pub polygons: Option<Vec<u32>>,
+    /// For each triangle, its OBJ smoothing group (0: smoothing off), for
+    /// the rasterizer's vertex normals of a mesh without them; `None`: one
+    /// group for all.
+    pub smoothing: Option<Vec<u32>>,
 }
 
 impl Mesh {
@@ -102,6 +106,14 @@ impl Mesh {
             ids.extend(other.polygon_ids().into_iter().map(|i| i + first));
             Some(ids)
         };
+        self.smoothing = if self.smoothing.is_none() && other.smoothing.is_none() {
+            None
+        } else {
+            let groups = |m: &Mesh, n: usize| m.smoothing.clone().unwrap_or_else(|| vec![1; n]);
+            let mut g = groups(self, self.indices.len());
+            g.extend(groups(&other, other.indices.len()));
+            Some(g)
+        };
         self.normals = if self.positions.is_empty() {
             other.normals
         } else {
@@ -126,6 +138,7 @@ impl Mesh {
             normals: None,
             indices: vec![[0, 1, 2], [0, 2, 3]],
             polygons: Some(vec![0, 0]),
+            smoothing: None,
         }
     }
 

@@ -7,9 +7,10 @@
 //! llvmpipe peer's `uv_sphere()`: rings of latitude from the north pole,
 //! the seam column repeated, the poles' degenerate triangles left out),
 //! disks fans of `segments` triangles. A mesh without vertex normals gets
-//! area-weighted averages of the face normals around each vertex, over the
-//! faces within the crease angle of the face at hand: a vertex on an edge
-//! sharper than that is split, so a box keeps its flat faces.
+//! angle-weighted averages of the face normals around each vertex, over the
+//! faces of the same OBJ smoothing group within the crease angle of the
+//! face at hand: a vertex on an edge sharper than that, or between two
+//! groups, is split, so a box keeps its flat faces.
 
 use std::collections::HashMap;
 
@@ -105,11 +106,12 @@ impl RasterMesh {
 }
 
 /// The mesh with vertex normals: at each corner of a triangle t, the
-/// normalized Σ α_f n_f over the faces f around the vertex with
-/// n_f · n_t ≥ cos(crease), α_f the face's angle at the vertex (angle
-/// weighting: a quad counts the same however it is cut); corners of one vertex
-/// that get different normals become separate vertices. Vertices at the
-/// same position count as one (a mesh need not share them).
+/// normalized Σ α_f n_f over the faces f around the vertex in the same
+/// smoothing group as t with n_f · n_t ≥ cos(crease), α_f the face's angle
+/// at the vertex (angle weighting: a quad counts the same however it is
+/// cut); a face with smoothing off (group 0) keeps its face normal. Corners
+/// of one vertex that get different normals become separate vertices.
+/// Vertices at the same position count as one (a mesh need not share them).
 pub fn smooth(mesh: &Mesh, cos_crease: f32) -> Mesh {
     let mut weld: HashMap<[u32; 3], u32> = HashMap::new();
     let canonical: Vec<u32> = mesh
@@ -153,6 +155,7 @@ pub fn smooth(mesh: &Mesh, cos_crease: f32) -> Mesh {
         normals: Some(Vec::with_capacity(mesh.positions.len())),
         indices: Vec::with_capacity(mesh.indices.len()),
         polygons: mesh.polygons.clone(),
+        smoothing: None,
     };
     let mut seen: HashMap<(u32, [u32; 3]), u32> = HashMap::new();
     for (t, tri) in indices.iter().enumerate() {
@@ -160,7 +163,14 @@ pub fn smooth(mesh: &Mesh, cos_crease: f32) -> Mesh {
             let around = &faces[start[v as usize]..start[v as usize + 1]];
             let n = around
                 .iter()
-                .filter(|&&f| unit[f as usize].dot(unit[t]) >= cos_crease)
+                .filter(|&&f| {
+                    let f = f as usize;
+                    let smooth = match &mesh.smoothing {
+                        None => true,
+                        Some(g) => f == t || (g[t] != 0 && g[f] == g[t]),
+                    };
+                    smooth && unit[f].dot(unit[t]) >= cos_crease
+                })
                 .map(|&f| unit[f as usize] * corner_angle(&mesh.positions, &indices[f as usize], v))
                 .sum::<Vec3>()
                 .normalize_or_zero();
@@ -220,6 +230,7 @@ pub fn uv_sphere(rings: u32, segments: u32) -> Mesh {
         positions,
         indices,
         polygons: None,
+        smoothing: None,
     }
 }
 
@@ -260,6 +271,7 @@ fn disk(d: &Disk, segments: u32) -> Mesh {
         normals: Some(vec![d.normal; positions.len()]),
         positions,
         polygons: Some(vec![0; indices.len()]),
+        smoothing: None,
         indices,
     }
 }
@@ -315,5 +327,31 @@ mod tests {
             let diagonal = (*p - Vec3::splat(0.5)).normalize();
             assert!((*n - diagonal).length() < 1e-6, "{p}: {n}");
         }
+    }
+
+    #[test]
+    fn smoothing_groups_decide_which_faces_share_a_normal() {
+        // The cube at any crease angle: with all faces in one group the
+        // corners are rounded (8 vertices); with each face its own group,
+        // or with smoothing off, every corner keeps its face normal (24).
+        let cube = Mesh::cuboid(Vec3::ZERO, Vec3::ONE);
+        let groups = |g: &dyn Fn(usize) -> u32| Mesh {
+            smoothing: Some((0..cube.triangle_count()).map(g).collect()),
+            ..cube.clone()
+        };
+        let vertices = |m: &Mesh| smooth(m, -1.0).positions.len();
+        assert_eq!(vertices(&groups(&|_| 7)), 8);
+        let polygons = cube.polygon_ids();
+        assert_eq!(vertices(&groups(&|t| polygons[t] + 1)), 24);
+        assert_eq!(vertices(&groups(&|_| 0)), 24);
+        // The same from an OBJ file: two faces of a roof in group 1 share
+        // the ridge's normal, a third in group 2 does not.
+        let obj = "v 0 0 0\nv 1 0 0\nv 1 1 1\nv 0 1 1\nv 1 0 2\nv 0 0 2\n\
+            s 1\nf 1 2 3 4\nf 4 3 5 6\n";
+        let parse = |text: &str| crate::scene::parse_obj(text.as_bytes()).unwrap();
+        let roof = smooth(&parse(obj), -1.0);
+        assert_eq!(roof.positions.len(), 6, "one normal along the ridge");
+        let split = obj.replace("f 1 2 3 4\nf", "f 1 2 3 4\ns 2\nf");
+        assert_eq!(smooth(&parse(&split), -1.0).positions.len(), 8);
     }
 }

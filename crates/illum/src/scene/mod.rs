@@ -12,7 +12,7 @@ use std::path::Path;
 
 pub use camera::{Camera, MAX_PIXELS, MAX_SIDE, check_resolution};
 pub use material::MODELS;
-pub use obj::load_obj;
+pub use obj::{load_obj, parse_obj};
 
 use glam::Vec3;
 
