@@ -150,8 +150,9 @@ fn bench_raster(args: RasterArgs) -> Result<()> {
     let mut r = Rasterizer::new(&scene, settings, rings, segments);
     let (w, h) = (scene.camera.width, scene.camera.height);
     let mut fb = vec![[0u8; 4]; (w * h) as usize];
-    // Round to nearest (v ≥ 0 after the clamp, so + 0.5 and truncation).
-    let unorm = |v: f32| (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+    // UNORM8, rounding to nearest: `as` saturates to [0, 255] (NaN to 0),
+    // so for v in [0, 1] this is truncation of 255 v + 0.5, and it clamps.
+    let unorm = |v: f32| (v * 255.0 + 0.5) as u8;
     let convert = |l: illum::spectrum::Rgb| [unorm(l.r), unorm(l.g), unorm(l.b), 255];
     let mut times = Vec::new();
     pool.install(|| {
