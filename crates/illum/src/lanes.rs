@@ -10,8 +10,9 @@
 //! element-wise loops the compiler turns into SIMD instructions; every
 //! operation is exactly IEEE (no fused multiply-add, no fast-math), so the
 //! result does not depend on the instruction set the loops compile to.
-//! Only [`Lane::pow`] differs between the two: `f32::powf` for one value, a
-//! polynomial exp2(m log2 x) within a few units in the last place for eight.
+//! Only [`Lane::pow`] differs between the two: `f32::powf` for one value;
+//! for eight, repeated squaring for an integer exponent and a polynomial
+//! exp2(m log2 x) otherwise, both within about m units in the last place.
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 

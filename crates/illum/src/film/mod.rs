@@ -1,5 +1,5 @@
 //! The film: linear HDR accumulation per pixel (a box filter: each pixel is
-//! the plain mean of its samples), and output by file extension ([`write`]).
+//! the plain mean of its samples), and output by file extension ([`write()`]).
 //!
 //! Samples that are not finite (NaN or ±∞) are never accumulated; they are
 //! counted instead, so no image ever holds a NaN or infinite pixel.

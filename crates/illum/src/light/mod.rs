@@ -75,7 +75,7 @@ pub trait Light {
         0.0
     }
 
-    /// Total emitted power Φ [W].
+    /// Total emitted power Φ \[W\].
     fn power(&self) -> Spectrum;
 
     /// Whether the light is a Dirac delta in position or direction (point,

@@ -16,14 +16,14 @@ pub const FULL_SPHERE: f64 = 4.0 * PI;
 /// The solid angle of a hemisphere, 2π sr.
 pub const HEMISPHERE: f64 = TAU;
 
-/// θ = s / r [rad]: the angle that an arc of length s [m] on a circle of
-/// radius r [m] subtends at its centre (s = 2πr gives 2π).
+/// θ = s / r \[rad\]: the angle that an arc of length s \[m\] on a circle of
+/// radius r \[m\] subtends at its centre (s = 2πr gives 2π).
 pub fn planar_angle(arc_length: f64, radius: f64) -> Result<f64> {
     Ok(non_negative("arc_length", arc_length)? / positive("radius", radius)?)
 }
 
-/// Ω = A / r² [sr]: the solid angle that a region of area A [m²] on a
-/// sphere of radius r [m] subtends at its centre. A is at most the whole
+/// Ω = A / r² \[sr\]: the solid angle that a region of area A \[m²\] on a
+/// sphere of radius r \[m\] subtends at its centre. A is at most the whole
 /// sphere, 4πr² (which gives [`FULL_SPHERE`]).
 pub fn solid_angle(area: f64, distance: f64) -> Result<f64> {
     let area = non_negative("area", area)?;

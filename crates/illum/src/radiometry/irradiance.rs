@@ -91,7 +91,7 @@ pub fn uniform_sky(l: f64) -> f64 {
 }
 
 /// E = π L sin²θ [W/m²]: a uniform disk or sphere of radiance L
-/// [W/(m² sr)] and angular radius θ ∈ [0, π/2] [rad], centred on the
+/// [W/(m² sr)] and angular radius θ ∈ [0, π/2] \[rad\], centred on the
 /// normal (π sin²θ is the projected solid angle of the cap).
 pub fn disk_source(l: f64, angular_radius: f64) -> Result<f64> {
     let theta = require(
@@ -104,7 +104,7 @@ pub fn disk_source(l: f64, angular_radius: f64) -> Result<f64> {
 }
 
 /// E = π L (R/d)² [W/m²]: a uniform sphere of radiance L [W/(m² sr)] and
-/// radius R [m] whose centre lies on the normal at distance d ≥ R [m]
+/// radius R \[m\] whose centre lies on the normal at distance d ≥ R \[m\]
 /// ([`disk_source`] with sin θ = R/d; exact, not a small-angle form).
 pub fn sphere_source(l: f64, radius: f64, distance: f64) -> Result<f64> {
     Ok(projected_cap(l, sphere_sine(radius, distance)?))
@@ -116,7 +116,7 @@ fn projected_cap(l: f64, sin_theta: f64) -> f64 {
 }
 
 /// E ≈ L Ω cos θ [W/m²]: a small source of radiance L [W/(m² sr)] and solid
-/// angle Ω [sr] in a direction at θ from the normal (cos θ constant over
+/// angle Ω \[sr\] in a direction at θ from the normal (cos θ constant over
 /// it); a source below the horizon (cos θ < 0) gives 0.
 pub fn small_source(l: f64, solid_angle: f64, cos_theta: f64) -> Result<f64> {
     let omega = require(
@@ -129,7 +129,7 @@ pub fn small_source(l: f64, solid_angle: f64, cos_theta: f64) -> Result<f64> {
 }
 
 /// E = I cos θ / d² [W/m²]: a point source of intensity I [W/sr] at
-/// distance d [m], in a direction at θ from the normal (inverse-square and
+/// distance d \[m\], in a direction at θ from the normal (inverse-square and
 /// cosine laws); a source below the horizon (cos θ < 0) gives 0.
 pub fn point_source(intensity: f64, distance: f64, cos_theta: f64) -> Result<f64> {
     let distance = positive("distance", distance)?;
@@ -137,8 +137,8 @@ pub fn point_source(intensity: f64, distance: f64, cos_theta: f64) -> Result<f64
 }
 
 /// E = π L F [W/m²]: a uniform rectangle of radiance L [W/(m² sr)] and
-/// sides a (`width`), b (`depth`) [m], parallel to the receiving element at
-/// height h [m], with one corner on the element's normal. F is the classic
+/// sides a (`width`), b (`depth`) \[m\], parallel to the receiving element at
+/// height h \[m\], with one corner on the element's normal. F is the classic
 /// form factor
 /// F = (1/2π) [X/√(1+X²) atan(Y/√(1+X²)) + Y/√(1+Y²) atan(X/√(1+Y²))],
 /// X = a/h, Y = b/h. Any parallel rectangle is a signed sum of four such.
@@ -157,7 +157,7 @@ pub fn rectangle(l: f64, width: f64, depth: f64, height: f64) -> Result<f64> {
 /// E = (L/2) |Σ_i Γ_i · N| [W/m²] (Lambert's formula, 1760): a uniform
 /// polygon of radiance L [W/(m² sr)] towards the receiver at `point` with
 /// normal N, where Γ_i = unit(R_i × R_{i+1}) · ∠(R_i, R_{i+1}) and R_i runs
-/// over the vertices relative to the point. The polygon (vertices [m] in
+/// over the vertices relative to the point. The polygon (vertices \[m\] in
 /// order, either orientation) is first clipped to the receiver's upper
 /// half-space: the part below the horizon sends nothing.
 pub fn polygon(l: f64, vertices: &[DVec3], point: DVec3, normal: DVec3) -> Result<f64> {

@@ -23,7 +23,7 @@
 //!   and closed forms (sky, disk, sphere, rectangle, polygon, point source).
 //!
 //! Inputs a user could get wrong (a negative radius, a point inside a
-//! sphere) give an [`Error::Invalid`](crate::Error::Invalid) naming the
+//! sphere) give an [`crate::Error::Invalid`] naming the
 //! argument. Radiometric magnitudes (L, I, P) enter the relations linearly
 //! and are passed through as given.
 
@@ -51,20 +51,20 @@ pub fn lambertian_radiosity(l: f64) -> f64 {
 }
 
 /// I = P / 4π [W/sr]: the intensity of an isotropic point source of power
-/// P [W].
+/// P \[W\].
 pub fn point_intensity_from_power(p: f64) -> f64 {
     p / FULL_SPHERE
 }
 
-/// P = 4π I [W]: the power of an isotropic point source of intensity
+/// P = 4π I \[W\]: the power of an isotropic point source of intensity
 /// I [W/sr].
 pub fn point_power_from_intensity(i: f64) -> f64 {
     FULL_SPHERE * i
 }
 
-/// P = L A Ω⊥ [W]: the power a uniform radiance L [W/(m² sr)] carries
-/// through an area A [m²] into directions of projected solid angle
-/// Ω⊥ = ∫ cos θ dω [sr], in [0, π] (A Ω⊥ is the étendue, in m² sr).
+/// P = L A Ω⊥ \[W\]: the power a uniform radiance L [W/(m² sr)] carries
+/// through an area A \[m²\] into directions of projected solid angle
+/// Ω⊥ = ∫ cos θ dω \[sr\], in [0, π] (A Ω⊥ is the étendue, in m² sr).
 pub fn power_from_radiance(l: f64, area: f64, projected_solid_angle: f64) -> Result<f64> {
     let area = non_negative("area", area)?;
     let omega = require(
@@ -76,14 +76,14 @@ pub fn power_from_radiance(l: f64, area: f64, projected_solid_angle: f64) -> Res
     Ok(l * area * omega)
 }
 
-/// P = π L A [W]: the power of a flat Lambertian emitter of radiance L
-/// [W/(m² sr)] and area A [m²], P = L ∫dA ∫cos θ dω over the hemisphere.
+/// P = π L A \[W\]: the power of a flat Lambertian emitter of radiance L
+/// [W/(m² sr)] and area A \[m²\], P = L ∫dA ∫cos θ dω over the hemisphere.
 pub fn lambertian_power(l: f64, area: f64) -> Result<f64> {
     power_from_radiance(l, area, PI)
 }
 
 /// I(θ) = L A cos θ [W/sr]: Lambert's cosine law, the intensity of a flat
-/// uniform emitter of radiance L [W/(m² sr)] and area A [m²] in a direction
+/// uniform emitter of radiance L [W/(m² sr)] and area A \[m²\] in a direction
 /// at θ from its normal, seen from far away compared to its size. It emits
 /// from its front only: cos θ < 0 gives 0.
 pub fn lambertian_intensity(l: f64, area: f64, cos_theta: f64) -> Result<f64> {
@@ -91,7 +91,7 @@ pub fn lambertian_intensity(l: f64, area: f64, cos_theta: f64) -> Result<f64> {
 }
 
 /// L = I / (A cos θ) [W/(m² sr)]: the radiance of a flat uniform emitter of
-/// area A [m²] whose intensity in a direction at θ from its normal is
+/// area A \[m²\] whose intensity in a direction at θ from its normal is
 /// I [W/sr]; cos θ must lie in (0, 1].
 pub fn radiance_from_intensity(i: f64, area: f64, cos_theta: f64) -> Result<f64> {
     let area = positive("area", area)?;

@@ -1,4 +1,4 @@
-//! The solid angle Ω [sr] a shape subtends at a point: the area of its
+//! The solid angle Ω \[sr\] a shape subtends at a point: the area of its
 //! central projection onto the unit sphere about the point.
 //!
 //! | shape | Ω | how |
@@ -21,8 +21,8 @@ use glam::DVec3;
 use super::{area_to_solid_angle, cosine, finite, non_negative, positive, unit};
 use crate::error::{Error, Result};
 
-/// Ω = A cos α / r² [sr]: a small flat patch of area A [m²] at distance
-/// r [m], its normal at α from the line of sight (first order in A / r²;
+/// Ω = A cos α / r² \[sr\]: a small flat patch of area A \[m²\] at distance
+/// r \[m\], its normal at α from the line of sight (first order in A / r²;
 /// either side of the patch counts).
 pub fn patch(area: f64, cos_alpha: f64, distance: f64) -> Result<f64> {
     let area = non_negative("area", area)?;
@@ -31,8 +31,8 @@ pub fn patch(area: f64, cos_alpha: f64, distance: f64) -> Result<f64> {
     Ok(area_to_solid_angle(area, cos_alpha, distance * distance))
 }
 
-/// Ω = 2π (1 − cos θ) [sr], sin θ = R / d: a sphere of radius R [m] seen
-/// from a point at distance d ≥ R [m] from its centre (the cap of its
+/// Ω = 2π (1 − cos θ) \[sr\], sin θ = R / d: a sphere of radius R \[m\] seen
+/// from a point at distance d ≥ R \[m\] from its centre (the cap of its
 /// cone of tangents; d = R gives 2π). An error if the point is inside.
 pub fn sphere(radius: f64, distance: f64) -> Result<f64> {
     let sin_theta = sphere_sine(radius, distance)?;
@@ -40,7 +40,7 @@ pub fn sphere(radius: f64, distance: f64) -> Result<f64> {
     Ok(cap(sin_theta, cos_theta))
 }
 
-/// Ω ≈ π R² / d² [sr]: the small-angle form of [`sphere`], the area of the
+/// Ω ≈ π R² / d² \[sr\]: the small-angle form of [`sphere`], the area of the
 /// sphere's silhouette disk over d²; its relative error (1 − cos θ) / 2 is
 /// below (R/d)².
 pub fn sphere_small_angle(radius: f64, distance: f64) -> Result<f64> {
@@ -62,8 +62,8 @@ pub(super) fn sphere_sine(radius: f64, distance: f64) -> Result<f64> {
     Ok(radius / distance)
 }
 
-/// Ω = 2π (1 − d / √(d² + R²)) [sr]: a disk of radius R [m] seen from a
-/// point on its axis at distance d [m] from its centre (d = 0 gives 2π).
+/// Ω = 2π (1 − d / √(d² + R²)) \[sr\]: a disk of radius R \[m\] seen from a
+/// point on its axis at distance d \[m\] from its centre (d = 0 gives 2π).
 pub fn disk_on_axis(radius: f64, distance: f64) -> Result<f64> {
     let radius = non_negative("radius", radius)?;
     let distance = non_negative("distance", distance)?;
@@ -82,8 +82,8 @@ fn cap(sin_theta: f64, cos_theta: f64) -> f64 {
 /// The finest rim sampling of [`disk`].
 const DISK_MAX_POINTS: usize = 1 << 20;
 
-/// Ω = ∫ dA cos θ / r² [sr] over a disk (centre [m], normal, radius R [m])
-/// seen from any point [m].
+/// Ω = ∫ dA cos θ / r² \[sr\] over a disk (centre \[m\], normal, radius R \[m\])
+/// seen from any point \[m\].
 ///
 /// Method: in polar coordinates about the foot of the perpendicular from
 /// the point (height z above the plane), the radial integral of
@@ -172,11 +172,11 @@ pub fn disk(center: DVec3, normal: DVec3, radius: f64, point: DVec3) -> Result<f
     ))
 }
 
-/// Ω ∈ [0, 2π] [sr]: a triangle seen from a point, exactly (Van Oosterom
+/// Ω ∈ [0, 2π] \[sr\]: a triangle seen from a point, exactly (Van Oosterom
 /// and Strackee, "The Solid Angle of a Plane Triangle", IEEE Trans. Biomed.
 /// Eng. 30(2), 1983):
 /// tan(Ω/2) = |a·(b×c)| / (abc + (a·b)c + (a·c)b + (b·c)a),
-/// with a, b, c the vectors from the point to the vertices [m] and a, b, c
+/// with a, b, c the vectors from the point to the vertices \[m\] and a, b, c
 /// their lengths, evaluated with atan2. A point in the triangle's plane sees
 /// 0 (outside it) or 2π (inside it). Finite coordinates give a finite result.
 pub fn triangle(vertices: [DVec3; 3], point: DVec3) -> f64 {
@@ -184,7 +184,7 @@ pub fn triangle(vertices: [DVec3; 3], point: DVec3) -> f64 {
     signed_triangle(a, b, c).abs()
 }
 
-/// Ω [sr]: a planar polygon (vertices [m] in order, either orientation,
+/// Ω \[sr\]: a planar polygon (vertices \[m\] in order, either orientation,
 /// convex or not) seen from a point: the sum of the signed solid angles of
 /// the triangles of its fan from the first vertex, whose overlaps outside a
 /// non-convex polygon cancel. Fewer than three vertices give 0.

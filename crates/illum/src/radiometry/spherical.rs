@@ -8,7 +8,7 @@
 
 use glam::DVec3;
 
-/// (x, y, z) [m] of the point (r [m], θ [rad], φ [rad]):
+/// (x, y, z) \[m\] of the point (r \[m\], θ \[rad\], φ \[rad\]):
 /// x = r cos φ sin θ, y = r sin φ sin θ, z = r cos θ.
 ///
 /// The course slides print y = r sin φ cos θ, a typo: with it
@@ -20,21 +20,21 @@ pub fn to_cartesian(r: f64, theta: f64, phi: f64) -> DVec3 {
     r * DVec3::new(cos_phi * sin_theta, sin_phi * sin_theta, cos_theta)
 }
 
-/// (r [m], θ [rad], φ [rad]) of the point p: r = |p|,
+/// (r \[m\], θ \[rad\], φ \[rad\]) of the point p: r = |p|,
 /// θ = atan2(√(x² + y²), z) ∈ [0, π], φ = atan2(y, x) ∈ [−π, π];
 /// the origin gives (0, 0, 0).
 pub fn from_cartesian(p: DVec3) -> (f64, f64, f64) {
     (p.length(), p.x.hypot(p.y).atan2(p.z), p.y.atan2(p.x))
 }
 
-/// dω = sin θ dθ dφ [sr]: the solid angle of the patch of directions
+/// dω = sin θ dθ dφ \[sr\]: the solid angle of the patch of directions
 /// [θ, θ + dθ] × [φ, φ + dφ] (to first order in dθ).
 pub fn differential_solid_angle(theta: f64, d_theta: f64, d_phi: f64) -> f64 {
     theta.sin() * d_theta * d_phi
 }
 
-/// dω = dA |cos θ| / r² [sr]: the solid angle that a surface element of
-/// area dA [m²] at squared distance r² [m²] subtends, θ being the angle
+/// dω = dA |cos θ| / r² \[sr\]: the solid angle that a surface element of
+/// area dA \[m²\] at squared distance r² \[m²\] subtends, θ being the angle
 /// between its normal and the line of sight (either side of it counts).
 /// Domain: r² > 0 (outside it the result is not finite);
 /// [`solid_angle::patch`](super::solid_angle::patch) checks its arguments.

@@ -10,13 +10,16 @@
 //!
 //! All three use the local model of [`crate::shade`] with every lighting
 //! model and light (area lights as the same stratified points everywhere;
-//! no shadows: V = 1). The pipeline: vertices to clip space
-//! ([`setup::Projection`]), clipping at the near plane and a guard band,
-//! fixed-point screen coordinates, binning into 64-pixel tiles, then per
-//! tile (in parallel) edge functions with a top-left fill rule, a z-buffer
-//! of 1/w, perspective-correct (or, for the classic artifact, screen-linear)
-//! barycentrics per sample, and shading of what each sample sees. The
-//! image is the same for any number of threads.
+//! shadows by shadow maps if asked for, else V = 1), eight points at a time
+//! where the model and the lights have a form over lanes (`packet`). The
+//! pipeline: vertices to clip space ([`setup::Projection`]), clipping at
+//! the near plane and a guard band, fixed-point screen coordinates, binning
+//! into 64-pixel tiles, then per tile (in parallel) edge functions with a
+//! top-left fill rule, a z-buffer of 1/w and the id of the triangle each
+//! sample sees (`tile`); then, for the visible samples only, the vertex
+//! values interpolated perspective-correctly (or, for the classic artifact,
+//! screen-linearly; `corners`) and shaded. The image is the same for any
+//! number of threads.
 
 mod corners;
 pub mod mesh;

@@ -58,7 +58,7 @@ impl Projection {
 
 /// A vertex after the vertex stage: its fixed-point screen position and
 /// 1/w where it lies inside the near plane and the guard band, and which of
-/// those planes it is outside of (bit k: plane k of [`PLANES`]).
+/// those planes it is outside of (bit k: plane k of `PLANES`).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ScreenVertex {
     pub x: i32,

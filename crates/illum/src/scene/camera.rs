@@ -21,7 +21,7 @@ pub struct Camera {
     pub eye: Vec3,
     pub look_at: Vec3,
     pub up: Vec3,
-    /// Vertical field of view [degrees].
+    /// Vertical field of view \[degrees\].
     pub fov_deg: f32,
     pub width: u32,
     pub height: u32,

@@ -83,7 +83,7 @@ pub struct RenderSettings {
     /// Radiance where the rasterizer sees no surface.
     pub background: Spectrum,
     /// Meshes without vertex normals are smoothed across edges whose faces
-    /// meet at less than this angle [degrees] (rasterizer).
+    /// meet at less than this angle \[degrees\] (rasterizer).
     pub crease_angle: f32,
     /// The rasterizer's shadows of delta lights by shadow mapping.
     pub shadows: bool,

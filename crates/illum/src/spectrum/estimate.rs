@@ -12,7 +12,7 @@
 //! interpolated linearly ([`cie::xyz`]), and ∫ȳ dλ is the exact integral of
 //! that interpolant over 360–830 nm, the trapezoidal sum 106.856915 (the
 //! column sum 106.856917 less half the two end rows), so that L = 1 has
-//! E[Y] = 1 exactly. Linear sRGB follows by [`Xyz::to_linear_srgb`].
+//! E\[Y\] = 1 exactly. Linear sRGB follows by [`Xyz::to_linear_srgb`].
 //!
 //! Nothing is clamped: the colour of a few wavelengths is often outside the
 //! sRGB gamut (a negative component), and only the average of many samples

@@ -70,7 +70,7 @@ fn raw(d: &D65, lambda: f64) -> f64 {
     d.values[i] * (1.0 - f) + d.values[i + 1] * f
 }
 
-/// The relative spectral power of D65 at λ [nm], with luminance 1.
+/// The relative spectral power of D65 at λ \[nm\], with luminance 1.
 pub fn d65(lambda: f64) -> f64 {
     let d = table();
     raw(d, lambda) * d.scale

@@ -1,9 +1,9 @@
 //! A bounding volume hierarchy over every primitive of a scene (triangles
 //! and spheres together), built with the binned surface area heuristic
-//! ([`build`]) as a binary tree, then collapsed into a wide tree (each
+//! (`build`) as a binary tree, then collapsed into a wide tree (each
 //! node holds the boxes of up to eight children, tested against a ray
 //! together) and flattened into depth-first order for traversal
-//! ([`traverse`]).
+//! (`traverse`).
 
 mod build;
 mod traverse;
