@@ -380,6 +380,9 @@ impl<'a> Rasterizer<'a> {
         background: P,
         convert: &impl Fn(Rgb) -> P,
     ) {
+        if self.settings.shading == ShadingMode::Flat && self.samples.len() == 1 {
+            return self.resolve_flat(raster, rows, ([x0, tw], th), background, convert);
+        }
         // The radiance of every covered sample, in sample order.
         scratch.radiance.clear();
         // Triangles set up for interpolation are kept while they cover
@@ -457,6 +460,38 @@ impl<'a> Rasterizer<'a> {
                     };
                 }
                 *pixel = convert(sum / spp as f32);
+            }
+        }
+    }
+
+    /// [`Rasterizer::resolve`] for flat shading with one sample per pixel:
+    /// a pixel shows its triangle's polygon colour, converted once for a
+    /// run of pixels that see the same triangle.
+    fn resolve_flat<P: Copy>(
+        &self,
+        raster: &tile::TileRaster,
+        rows: &mut [P],
+        ([x0, tw], th): ([u32; 2], u32),
+        background: P,
+        convert: &impl Fn(Rgb) -> P,
+    ) {
+        let w = self.projection.width;
+        let mut last = (tile::NONE, background);
+        for py in 0..th {
+            let row = &mut rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize];
+            let first = (py * tw) as usize;
+            for (px, pixel) in row.iter_mut().enumerate() {
+                *pixel = match raster.seen(first + px) {
+                    None => background,
+                    Some(id) if id == last.0 => last.1,
+                    Some(id) => {
+                        let bin = &self.bins[(id >> 32) as usize];
+                        let t = &bin.triangles[(id & 0xffff_ffff) as usize];
+                        let polygon = self.mesh.triangle_polygon[t.triangle as usize];
+                        last = (id, convert(self.colours[polygon as usize]));
+                        last.1
+                    }
+                };
             }
         }
     }
