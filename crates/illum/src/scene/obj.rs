@@ -20,7 +20,10 @@ pub fn load_obj(path: &Path) -> Result<Mesh, String> {
 
 /// Parses OBJ text.
 pub fn parse_obj(bytes: &[u8]) -> Result<Mesh, String> {
-    let text = std::str::from_utf8(bytes).map_err(|_| "not a text file".to_string())?;
+    // Bytes that are not UTF-8 (a Latin-1 comment, say) cannot matter to
+    // the statements read here; a byte-order mark is dropped.
+    let text = String::from_utf8_lossy(bytes);
+    let text = text.trim_start_matches('\u{feff}');
     let mut reader = Reader::default();
     // A line ending in a backslash continues on the next.
     let mut joined = String::new();
@@ -207,6 +210,18 @@ mod tests {
         assert_eq!(m.positions.len(), 6);
         assert_eq!(m.normals, None, "not every vertex has a normal");
         assert_eq!(m.indices[1], m.indices[2], "p and p/t are the same vertex");
+    }
+
+    #[test]
+    fn windows_line_ends_a_byte_order_mark_and_latin_1_comments_are_read() {
+        let mut obj = "\u{feff}v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\n# caf"
+            .as_bytes()
+            .to_vec();
+        obj.extend([0xE9, b'\r', b'\n']); // é in Latin-1
+        obj.extend(b"f 1 2 3\r\n");
+        let m = parse_obj(&obj).unwrap();
+        assert_eq!(m.triangle_count(), 1);
+        assert_eq!(m.positions[1], Vec3::X);
     }
 
     #[test]
