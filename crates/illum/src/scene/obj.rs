@@ -150,9 +150,10 @@ impl Reader {
     }
 }
 
-/// x y z of a `v` or `vn` line (a fourth number, w, is allowed and unused).
+/// x y z of a `v` or `vn` line (more numbers, a w or a vertex colour, are
+/// allowed and unused).
 fn vector(keyword: &str, words: &[&str]) -> Result<Vec3, String> {
-    if !(3..=4).contains(&words.len()) {
+    if words.len() < 3 {
         return Err(format!("{keyword} needs 3 numbers, not {}", words.len()));
     }
     let mut v = [0.0f32; 3];
@@ -222,6 +223,9 @@ mod tests {
         let m = parse_obj(&obj).unwrap();
         assert_eq!(m.triangle_count(), 1);
         assert_eq!(m.positions[1], Vec3::X);
+        // A vertex colour after the position (a common extension).
+        let coloured = parse_obj(b"v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n");
+        assert_eq!(coloured.unwrap().positions[2], Vec3::Y);
     }
 
     #[test]
