@@ -40,12 +40,7 @@ impl<const N: usize> Corners<N> {
         scene: [[f32; N]; 3],
         tag: u32,
     ) -> Self {
-        let (x, y) = (t.x.map(|v| v as i64), t.y.map(|v| v as i64));
-        let edges = [0, 1, 2].map(|k| {
-            let (a, b) = ((k + 1) % 3, (k + 2) % 3);
-            let (dx, dy) = (x[b] - x[a], y[b] - y[a]);
-            [-dy, dx, dy * x[a] - dx * y[a]]
-        });
+        let edges = t.edges();
         let q = match interpolation {
             Interpolation::Perspective => t.inv_w,
             Interpolation::Screen => [1.0; 3],

@@ -167,6 +167,14 @@ struct Bin {
     start: Vec<u32>,
 }
 
+impl Bin {
+    /// The id under which the tiles keep triangle `i` of bin `bin`
+    /// (decoded by [`Rasterizer::screen_triangle`]).
+    fn id(bin: usize, i: u32) -> u64 {
+        (bin as u64) << 32 | i as u64
+    }
+}
+
 /// Triangles per chunk of the setup stage: a few chunks per thread, within
 /// these bounds (the image does not depend on it: draw order is kept).
 const CHUNK: [usize; 2] = [512, 8192];
@@ -359,9 +367,8 @@ impl<'a> Rasterizer<'a> {
                     raster.clear(tw, th);
                     for (b, bin) in this.bins.iter().enumerate() {
                         for &i in &bin.order[bin.start[k] as usize..bin.start[k + 1] as usize] {
-                            let id = (b as u64) << 32 | i as u64;
                             let t = &bin.triangles[i as usize];
-                            raster.draw(t, id, x0 as i64, y0 as i64);
+                            raster.draw(t, Bin::id(b, i), x0 as i64, y0 as i64);
                         }
                     }
                     let tile = ([x0, y0], [tw, th]);
@@ -385,27 +392,17 @@ impl<'a> Rasterizer<'a> {
         }
         // The radiance of every covered sample, in sample order.
         scratch.radiance.clear();
-        // Triangles set up for interpolation are kept while they cover
-        // several samples on average; a mesh about as fine as the pixels
-        // sets up every sample's triangle afresh (the same values either way).
-        let samples = self.projection.width as usize * self.projection.height as usize;
-        let cached = self.mesh.triangles.len() * 4 < samples * self.samples.len();
         let tile = ([x0, y0], [tw, th]);
         match self.settings.shading {
             ShadingMode::Flat => self.each_seen(raster, tile, |_, _, _, _, t| {
-                let polygon = self.mesh.triangle_polygon[t.triangle as usize];
-                scratch.radiance.push(self.colours[polygon as usize]);
+                scratch.radiance.push(self.flat(t));
             }),
             ShadingMode::Gouraud => self.each_seen(raster, tile, |sx, sy, id, bin, t| {
                 let colours = |v: usize| self.colours[v].to_array();
-                let [r, g, b] = if cached {
-                    scratch
-                        .colours
-                        .get(id, || self.corners(id, bin, t, colours))
-                        .at(sx, sy)
-                } else {
-                    self.corners(id, bin, t, colours).at(sx, sy)
-                };
+                let corners = scratch
+                    .colours
+                    .get(id, || self.corners(id, bin, t, colours));
+                let [r, g, b] = corners.at(sx, sy);
                 scratch.radiance.push(Rgb::new(r, g, b));
             }),
             ShadingMode::Phong => {
@@ -415,19 +412,14 @@ impl<'a> Rasterizer<'a> {
                         let (p, n) = (self.mesh.positions[v], self.mesh.normals[v]);
                         [p.x, p.y, p.z, n.x, n.y, n.z]
                     };
-                    let ([px, py, pz, nx, ny, nz], material) = if cached {
-                        let c = scratch
-                            .surfaces
-                            .get(id, || self.corners(id, bin, t, surface));
-                        (c.at(sx, sy), c.tag)
-                    } else {
-                        let c = self.corners(id, bin, t, surface);
-                        (c.at(sx, sy), c.tag)
-                    };
+                    let corners = scratch
+                        .surfaces
+                        .get(id, || self.corners(id, bin, t, surface));
+                    let [px, py, pz, nx, ny, nz] = corners.at(sx, sy);
                     scratch.points.push(ShadePoint {
                         p: Vec3::new(px, py, pz),
                         n: Vec3::new(nx, ny, nz),
-                        material,
+                        material: corners.tag,
                     });
                 });
                 scratch.radiance.resize(scratch.points.len(), Rgb::BLACK);
@@ -485,10 +477,7 @@ impl<'a> Rasterizer<'a> {
                     None => background,
                     Some(id) if id == last.0 => last.1,
                     Some(id) => {
-                        let bin = &self.bins[(id >> 32) as usize];
-                        let t = &bin.triangles[(id & 0xffff_ffff) as usize];
-                        let polygon = self.mesh.triangle_polygon[t.triangle as usize];
-                        last = (id, convert(self.colours[polygon as usize]));
+                        last = (id, convert(self.flat(self.screen_triangle(id).1)));
                         last.1
                     }
                 };
@@ -538,6 +527,19 @@ impl<'a> Rasterizer<'a> {
         self.colours = colours;
     }
 
+    /// The bin and the screen triangle of the id a tile keeps.
+    #[inline]
+    fn screen_triangle(&self, id: u64) -> (&Bin, &ScreenTriangle) {
+        let bin = &self.bins[(id >> 32) as usize];
+        (bin, &bin.triangles[(id & 0xffff_ffff) as usize])
+    }
+
+    /// The colour of a flat-shaded triangle: its polygon's.
+    #[inline]
+    fn flat(&self, t: &ScreenTriangle) -> Rgb {
+        self.colours[self.mesh.triangle_polygon[t.triangle as usize] as usize]
+    }
+
     /// Calls `f` with the fixed-point position, the id, the bin and the
     /// screen triangle of every covered sample of the tile, in sample order.
     fn each_seen<'b>(
@@ -555,14 +557,8 @@ impl<'a> Rasterizer<'a> {
                 );
                 for &(ox, oy) in &self.samples {
                     if let Some(id) = raster.seen(s) {
-                        let bin = &self.bins[(id >> 32) as usize];
-                        f(
-                            x + ox,
-                            y + oy,
-                            id,
-                            bin,
-                            &bin.triangles[(id & 0xffff_ffff) as usize],
-                        );
+                        let (bin, t) = self.screen_triangle(id);
+                        f(x + ox, y + oy, id, bin, t);
                     }
                     s += 1;
                 }

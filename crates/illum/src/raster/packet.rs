@@ -35,6 +35,8 @@ pub struct ShadePoint {
 pub struct Packets<'a> {
     eye: Vec3,
     materials: &'a [Material],
+    /// Whether each material's model has a form over lanes.
+    lanes: Vec<bool>,
     lights: &'a [Source],
     ambient: &'a AmbientLight,
 }
@@ -53,9 +55,14 @@ impl<'a> Packets<'a> {
                 Source::Point(_) | Source::Spot(_) | Source::Directional(_)
             )
         };
+        let lanes = materials
+            .iter()
+            .map(|m| m.model.eval_cosines(0.0f32, 0.0, 0.0).is_some())
+            .collect();
         lights.iter().all(delta).then_some(Self {
             eye,
             materials,
+            lanes,
             lights,
             ambient,
         })
@@ -63,10 +70,7 @@ impl<'a> Packets<'a> {
 
     /// Whether points of `material` can be shaded here.
     pub fn supports(&self, material: u32) -> bool {
-        self.materials[material as usize]
-            .model
-            .eval_cosines(0.0f32, 0.0, 0.0)
-            .is_some()
+        self.lanes[material as usize]
     }
 
     /// L_o of up to eight points of one supported material into `out`.

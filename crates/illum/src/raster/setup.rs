@@ -136,6 +136,22 @@ pub struct ScreenTriangle {
     pub weights: u32,
 }
 
+impl ScreenTriangle {
+    /// The edge functions E_k(p) = a p_x + b p_y + c, as (a, b, c), of the
+    /// edges opposite vertex k (from vertex k+1 to k+2): E(p) = (b_x −
+    /// a_x)(p_y − a_y) − (b_y − a_y)(p_x − a_x), positive inside, exact in
+    /// the fixed-point coordinates.
+    #[inline]
+    pub fn edges(&self) -> [[i64; 3]; 3] {
+        let (x, y) = (self.x.map(|v| v as i64), self.y.map(|v| v as i64));
+        [0, 1, 2].map(|k| {
+            let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+            let (dx, dy) = (x[b] - x[a], y[b] - y[a]);
+            [-dy, dx, dy * x[a] - dx * y[a]]
+        })
+    }
+}
+
 /// Sets up scene triangle `triangle` from its vertices `v` (clip space `c`),
 /// pushing zero, one or (clipped) several screen triangles to `out` and the
 /// weights of clipped ones to `table`. `cull` drops triangles facing away

@@ -98,20 +98,13 @@ impl TileRaster {
         }
         let area = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
         debug_assert!(area > 0);
-        // Edge k is opposite vertex k, from vertex k+1 to k+2:
-        // E_k(p) = a_k p_x + b_k p_y + c_k, and the tie-breaking bias.
-        let edge = |k: usize| {
-            let (a, b) = ((k + 1) % 3, (k + 2) % 3);
-            let (dx, dy) = (x[b] - x[a], y[b] - y[a]);
-            let top_left = (dy == 0 && dx > 0) || dy < 0;
-            (
-                -dy,
-                dx,
-                dy * x[a] - dx * y[a],
-                if top_left { 0 } else { -1 },
-            )
-        };
-        let e = [edge(0), edge(1), edge(2)];
+        // The edge functions (a, b, c) = (−dy, dx, …) and the tie-breaking
+        // bias: a top (dy = 0, dx > 0) or left (dy < 0) edge keeps its
+        // samples, the others lose them.
+        let e = t.edges().map(|[a, b, c]| {
+            let top_left = (a == 0 && b > 0) || a > 0;
+            (a, b, c, if top_left { 0 } else { -1 })
+        });
         // 1/w = Σ_k E_k(p) (1/w_k) / A is affine on the screen, d_x p_x +
         // d_y p_y + d_c, in f64 (the inside test stays exact in integers).
         let inv_area = 1.0 / area as f64;
