@@ -173,17 +173,22 @@ impl Lane for F8 {
     fn pow(self, m: f32) -> Self {
         if m.fract() == 0.0 && (1.0..=65536.0).contains(&m) {
             // An integer exponent (the course's m usually is): by squaring,
-            // within a few units in the last place. Bases whose power would
-            // be subnormal count as 0 (subnormal arithmetic is very slow).
-            let tiny = F8::splat(pow(f32::MIN_POSITIVE, 1.0 / m));
-            let mut base = F8::select(self.gt(tiny), self, F8::splat(0.0));
+            // within a few units in the last place. Every factor below
+            // 2^−63 counts as 0, so that no product is subnormal (subnormal
+            // arithmetic is very slow); what that drops is below 2^−63.
+            let tiny = F8::splat(f32::from_bits(0x2000_0000)); // 2^−63
+            let zero = F8::splat(0.0);
+            let flush = |x: F8| F8::select(x.gt(tiny), x, zero);
+            let mut base = flush(self);
             let (mut e, mut r) = (m as u32, F8::splat(1.0));
             while e > 0 {
                 if e & 1 == 1 {
-                    r = r * base;
+                    r = flush(r * base);
                 }
-                base = base * base;
                 e >>= 1;
+                if e > 0 {
+                    base = flush(base * base);
+                }
             }
             r
         } else {
@@ -332,6 +337,13 @@ impl From<V3<f32>> for Vec3 {
     #[inline(always)]
     fn from(v: V3<f32>) -> Self {
         Vec3::new(v.x, v.y, v.z)
+    }
+}
+
+impl<L> From<[L; 3]> for V3<L> {
+    #[inline(always)]
+    fn from([x, y, z]: [L; 3]) -> Self {
+        Self { x, y, z }
     }
 }
 

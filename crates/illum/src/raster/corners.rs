@@ -11,9 +11,11 @@
 //! corner's weights.
 
 use super::Interpolation;
-use super::setup::{IDENTITY, SWAPPED, ScreenTriangle};
+use super::setup::{IDENTITY, SUBPIXEL, SWAPPED, ScreenTriangle};
 use super::tile::NONE;
 use glam::Vec3;
+
+use crate::lanes::{F8, Lane};
 
 /// A screen triangle ready to interpolate N values per vertex.
 #[derive(Clone, Copy, Debug)]
@@ -77,6 +79,30 @@ impl<const N: usize> Corners<N> {
         for (j, o) in out.iter_mut().enumerate() {
             *o = (f[0] * self.values[0][j] + f[1] * self.values[1][j] + f[2] * self.values[2][j])
                 * inv;
+        }
+        out
+    }
+
+    /// [`Corners::at`] for the eight samples (sx + i · 256, sy), i = 0..8,
+    /// of a row (the same bits at each while the edge values stay below
+    /// 2^53).
+    #[inline(always)]
+    pub fn row(&self, sx: i64, sy: i64) -> [F8; N] {
+        let mut f = [F8::splat(0.0); 3];
+        for (k, f) in f.iter_mut().enumerate() {
+            let [a, b, c] = self.edges[k];
+            // In f64, exact below 2^53: eight lanes of i64 have no vector
+            // conversion to f32.
+            let (e, step) = ((a * sx + b * sy + c) as f64, (a * SUBPIXEL) as f64);
+            *f = F8::from_fn(|i| (e + i as f64 * step) as f32 * self.q[k]);
+        }
+        let inv = F8::splat(1.0) / (f[0] + f[1] + f[2]);
+        let v = &self.values;
+        let mut out = [F8::splat(0.0); N];
+        for (j, o) in out.iter_mut().enumerate() {
+            *o =
+                (f[0] * F8::splat(v[0][j]) + f[1] * F8::splat(v[1][j]) + f[2] * F8::splat(v[2][j]))
+                    * inv;
         }
         out
     }

@@ -41,6 +41,7 @@ use packet::{Packets, ShadePoint};
 use setup::{Projection, ScreenTriangle, ScreenVertex};
 
 use crate::film::Film;
+use crate::lanes::{F8, V3, WIDTH};
 use crate::render::RenderStats;
 use crate::sampling::{PixelSampler, multi_jitter};
 use crate::scene::{Interaction, Scene};
@@ -191,6 +192,50 @@ struct Scratch {
     radiance: Vec<Rgb>,
     colours: CornerCache<3>,
     surfaces: CornerCache<6>,
+    lanes: SurfaceLanes,
+}
+
+/// Interpolated positions and normals (x, y, z of p, then of n) of a
+/// tile's samples, one array per coordinate so that eight consecutive
+/// points load as lanes, and their materials.
+#[derive(Default)]
+struct SurfaceLanes {
+    values: [Vec<f32>; 6],
+    tags: Vec<u32>,
+    len: usize,
+}
+
+impl SurfaceLanes {
+    /// Empties the buffers, with room for `capacity` points.
+    fn clear(&mut self, capacity: u32) {
+        let room = capacity as usize + WIDTH;
+        for v in &mut self.values {
+            v.resize(room, 0.0);
+        }
+        self.tags.resize(room, 0);
+        self.len = 0;
+    }
+
+    /// Appends the first `count` lanes of `v` with material `tag`.
+    #[inline(always)]
+    fn push(&mut self, v: [F8; 6], count: usize, tag: u32) {
+        let at = self.len;
+        for (values, v) in self.values.iter_mut().zip(v) {
+            values[at..at + WIDTH].copy_from_slice(&v.0);
+        }
+        self.tags[at..at + count].fill(tag);
+        self.len += count;
+    }
+
+    /// The eight points from `i` on, as lanes of p and n.
+    #[inline(always)]
+    fn at(&self, i: usize) -> (V3<F8>, V3<F8>) {
+        let lane = |j: usize| F8::from_fn(|k| self.values[j][i + k]);
+        (
+            V3::from([lane(0), lane(1), lane(2)]),
+            V3::from([lane(3), lane(4), lane(5)]),
+        )
+    }
 }
 
 impl<'a> Rasterizer<'a> {
@@ -387,8 +432,14 @@ impl<'a> Rasterizer<'a> {
         background: P,
         convert: &impl Fn(Rgb) -> P,
     ) {
-        if self.settings.shading == ShadingMode::Flat && self.samples.len() == 1 {
-            return self.resolve_flat(raster, rows, ([x0, tw], th), background, convert);
+        if self.samples.len() == 1 {
+            let tile = ([x0, y0], [tw, th]);
+            return match self.settings.shading {
+                ShadingMode::Flat => {
+                    self.resolve_flat(raster, rows, ([x0, tw], th), background, convert)
+                }
+                _ => self.resolve_rows(raster, scratch, rows, tile, background, convert),
+            };
         }
         // The radiance of every covered sample, in sample order.
         scratch.radiance.clear();
@@ -483,6 +534,125 @@ impl<'a> Rasterizer<'a> {
                 };
             }
         }
+    }
+
+    /// [`Rasterizer::resolve`] for Gouraud and Phong shading with one
+    /// sample per pixel: each run of pixels of a row that sees one triangle
+    /// is interpolated eight pixels at a time; Phong's points are then
+    /// shaded eight at a time.
+    fn resolve_rows<P: Copy>(
+        &self,
+        raster: &tile::TileRaster,
+        scratch: &mut Scratch,
+        rows: &mut [P],
+        ([x0, y0], [tw, th]): ([u32; 2], [u32; 2]),
+        background: P,
+        convert: &impl Fn(Rgb) -> P,
+    ) {
+        let w = self.projection.width;
+        let (ox, oy) = self.samples[0];
+        let phong = self.settings.shading == ShadingMode::Phong;
+        scratch.lanes.clear(tw * th);
+        for py in 0..th {
+            let row = &mut rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize];
+            let ids = raster.ids((py * tw) as usize..((py + 1) * tw) as usize);
+            let sy = (y0 + py) as i64 * setup::SUBPIXEL + oy;
+            let mut x = 0;
+            while x < ids.len() {
+                let id = ids[x];
+                let run = ids[x..].iter().take_while(|&&i| i == id).count();
+                let pixels = x..x + run;
+                x += run;
+                if id == tile::NONE {
+                    row[pixels].fill(background);
+                    continue;
+                }
+                let sx = |i: usize| (x0 as usize + i) as i64 * setup::SUBPIXEL + ox;
+                if phong {
+                    let surface = |v: usize| {
+                        let (p, n) = (self.mesh.positions[v], self.mesh.normals[v]);
+                        [p.x, p.y, p.z, n.x, n.y, n.z]
+                    };
+                    let c = self.corners_cached(&mut scratch.surfaces, id, surface);
+                    for i in pixels.step_by(WIDTH) {
+                        let count = WIDTH.min(x - i);
+                        scratch.lanes.push(c.row(sx(i), sy), count, c.tag);
+                    }
+                } else {
+                    let colours = |v: usize| self.colours[v].to_array();
+                    let c = self.corners_cached(&mut scratch.colours, id, colours);
+                    for i in pixels.step_by(WIDTH) {
+                        let [r, g, b] = c.row(sx(i), sy);
+                        for (k, pixel) in row[i..x.min(i + WIDTH)].iter_mut().enumerate() {
+                            *pixel = convert(Rgb::new(r.0[k], g.0[k], b.0[k]));
+                        }
+                    }
+                }
+            }
+        }
+        if !phong {
+            return;
+        }
+        let radiance = self.shade_lanes(&scratch.lanes, &mut scratch.radiance);
+        let mut shown = radiance.iter();
+        for py in 0..th {
+            let row = &mut rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize];
+            let ids = raster.ids((py * tw) as usize..((py + 1) * tw) as usize);
+            for (pixel, &id) in row.iter_mut().zip(ids) {
+                if id != tile::NONE {
+                    *pixel = convert(*shown.next().unwrap());
+                }
+            }
+        }
+    }
+
+    /// L_o at the points of `lanes` into `out`: eight at a time where the
+    /// material, the model and the lights have a form over lanes, else
+    /// through [`Rasterizer::shade_points`].
+    fn shade_lanes<'o>(&self, lanes: &SurfaceLanes, out: &'o mut Vec<Rgb>) -> &'o [Rgb] {
+        out.clear();
+        out.resize(lanes.len + WIDTH, Rgb::BLACK);
+        for i in (0..lanes.len).step_by(WIDTH) {
+            let count = WIDTH.min(lanes.len - i);
+            let material = lanes.tags[i];
+            let (p, n) = lanes.at(i);
+            match &self.packets {
+                Some(packets)
+                    if packets.supports(material)
+                        && lanes.tags[i..i + count].iter().all(|&m| m == material) =>
+                {
+                    let [r, g, b] = packets.lanes(p, n, material);
+                    for (k, o) in out[i..i + WIDTH].iter_mut().enumerate() {
+                        *o = Rgb::new(r.0[k], g.0[k], b.0[k]);
+                    }
+                }
+                _ => {
+                    let lane = |v: V3<F8>, k: usize| Vec3::new(v.x.0[k], v.y.0[k], v.z.0[k]);
+                    let points: Vec<ShadePoint> = (0..count)
+                        .map(|k| ShadePoint {
+                            p: lane(p, k),
+                            n: lane(n, k),
+                            material: lanes.tags[i + k],
+                        })
+                        .collect();
+                    self.shade_points(&points, &mut out[i..i + count]);
+                }
+            }
+        }
+        &out[..lanes.len]
+    }
+
+    /// Triangle `id` set up to interpolate the values `of` its vertices,
+    /// from `cache` if it is there.
+    #[inline(always)]
+    fn corners_cached<'c, const N: usize>(
+        &self,
+        cache: &'c mut CornerCache<N>,
+        id: u64,
+        of: impl Fn(usize) -> [f32; N],
+    ) -> &'c Corners<N> {
+        let (bin, t) = self.screen_triangle(id);
+        cache.get(id, || self.corners(id, bin, t, of))
     }
 
     /// The per-frame lighting of flat polygons or Gouraud vertices.

@@ -80,10 +80,17 @@ impl<'a> Packets<'a> {
         let last = points.len() - 1;
         let p = V3::from_fn(|i| points[i.min(last)].p);
         let n = V3::from_fn(|i| points[i.min(last)].n);
-        let l = dispatch(self, p, n, points[0].material);
+        let l = self.lanes(p, n, points[0].material);
         for (i, o) in out.iter_mut().enumerate() {
             *o = Rgb::new(l[0].0[i], l[1].0[i], l[2].0[i]);
         }
+    }
+
+    /// L_o (red, green, blue lanes) of eight points of one supported
+    /// material, at positions `p` with normals `n`.
+    #[inline]
+    pub fn lanes(&self, p: V3<F8>, n: V3<F8>, material: u32) -> [F8; 3] {
+        dispatch(self, p, n, material)
     }
 }
 

@@ -323,8 +323,10 @@ fn the_same_image_with_one_and_two_threads() {
     let mut s = crate::scene::default_scene().unwrap();
     s.camera = s.camera.with_resolution(150, 90).unwrap();
     s.settings.renderer = crate::scene::RendererKind::Raster;
-    s.settings.spp = 2;
-    for shading in [ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong] {
+    for (spp, shading) in [1, 2].into_iter().flat_map(|spp| {
+        [ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong].map(|m| (spp, m))
+    }) {
+        s.settings.spp = spp;
         s.settings.shading = shading;
         let with = |threads| {
             let pool = rayon::ThreadPoolBuilder::new()
@@ -333,8 +335,48 @@ fn the_same_image_with_one_and_two_threads() {
                 .unwrap();
             pool.install(|| render_film(&s))
         };
-        assert_eq!(with(1), with(2), "{shading:?}");
+        assert_eq!(with(1), with(2), "{shading:?}, {spp} spp");
     }
+}
+
+#[test]
+fn phong_shading_of_a_floor_is_the_local_model_where_each_pixel_ray_hits_it() {
+    // Two quads on the plane y = 0, a Phong one (x < 0) and a Cook–Torrance
+    // one (x > 0, no form over lanes): at every pixel the rasterizer shows
+    // the local model at the point where the pixel's central ray meets the
+    // plane, with N = +y, whether the pixels around see one material or
+    // both.
+    let text = "[camera]\neye = [0.3, 2, 3]\nlook_at = [0, 0, 0]\nresolution = [64, 48]\n\
+        [[material]]\nname = \"phong\"\nmodel = \"phong\"\ndiffuse = [0.6, 0.3, 0.2]\nspecular = 0.5\nexponent = 20\n\
+        [[material]]\nname = \"metal\"\nmodel = \"cook-torrance\"\ndiffuse = 0.2\nroughness = 0.3\n\
+        [[light]]\ntype = \"point\"\nposition = [-1, 2, 1]\nintensity = 3\n\
+        [[light]]\ntype = \"directional\"\ndirection = [0.3, -1, -0.2]\nirradiance = 1\n\
+        [[shape]]\ntype = \"quad\"\ncorner = [-3, 0, 3]\nu = [3, 0, 0]\nv = [0, 0, -6]\nmaterial = \"phong\"\n\
+        [[shape]]\ntype = \"quad\"\ncorner = [0, 0, 3]\nu = [3, 0, 0]\nv = [0, 0, -6]\nmaterial = \"metal\"\n";
+    let s = scene(text);
+    let image = render(text, ShadingMode::Phong);
+    let r = Rasterizer::new(&s, RasterSettings::of(&s.settings), 4, 8);
+    let (mut checked, mut worst) = (0, 0.0f32);
+    for (i, shown) in image.iter().enumerate() {
+        let (x, y) = ((i % 64) as f32 + 0.5, (i / 64) as f32 + 0.5);
+        let ray = s.camera.ray(Vec2::new(x, y));
+        let p = ray.at(-ray.o.y / ray.d.y);
+        // Pixels within a pixel of an edge may show either side.
+        let margin = 0.1;
+        if ray.d.y >= 0.0
+            || p.x.abs() < margin
+            || p.x.abs() > 3.0 - margin
+            || p.z.abs() > 3.0 - margin
+        {
+            continue;
+        }
+        let want = r.shade(p, Vec3::Y, if p.x < 0.0 { 0 } else { 1 });
+        let error = (*shown - want).map(f32::abs).max_component();
+        worst = worst.max(error / want.max_component().max(0.1));
+        checked += 1;
+    }
+    assert!(checked > 1000, "{checked} pixels");
+    assert!(worst < 1e-3, "worst relative difference {worst}");
 }
 
 fn render_film(s: &Scene) -> Vec<u32> {

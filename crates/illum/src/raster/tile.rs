@@ -81,6 +81,12 @@ impl TileRaster {
         (id != NONE).then_some(id)
     }
 
+    /// The ids of the triangles the samples `range` see ([`NONE`]: none).
+    #[inline]
+    pub fn ids(&self, range: std::ops::Range<usize>) -> &[u64] {
+        &self.seen[range]
+    }
+
     /// Draws triangle `t` under the id `id` into the tile whose top-left
     /// pixel is (x0, y0).
     pub fn draw(&mut self, t: &ScreenTriangle, id: u64, x0: i64, y0: i64) {
