@@ -193,7 +193,11 @@ fn missing_files_and_bad_arguments_exit_with_2() {
     let dir = workdir("args");
     let o = illum(&["render", "nowhere.toml"], &dir);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("nowhere.toml"), "{}", stderr(&o));
+    // One line that names the file and says why, once.
+    let message = stderr(&o);
+    assert!(message.contains("nowhere.toml"), "{message}");
+    assert_eq!(message.trim().lines().count(), 1, "{message}");
+    assert_eq!(message.matches("os error").count(), 1, "{message}");
     for args in [
         &["render", "--res", "0x10"][..],
         &["render", "--res", "99999x10"],

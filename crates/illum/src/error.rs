@@ -17,12 +17,13 @@ pub enum Error {
         field: String,
         message: String,
     },
-    /// A file that cannot be read.
-    #[error("{}: {source}", path.display())]
+    /// A file that cannot be read (the message includes the reason, which
+    /// is therefore not also a `source`, or error chains would print it
+    /// twice).
+    #[error("{}: {reason}", path.display())]
     Io {
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        reason: std::io::Error,
     },
     /// An image that cannot be written or read.
     #[error("{}: {message}", path.display())]

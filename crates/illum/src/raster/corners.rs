@@ -84,17 +84,16 @@ impl<const N: usize> Corners<N> {
     }
 
     /// [`Corners::at`] for the eight samples (sx + i · 256, sy), i = 0..8,
-    /// of a row (the same bits at each while the edge values stay below
-    /// 2^53).
+    /// of a row, in lanes (the edge values rounded twice to f32, at sx and
+    /// in the step, instead of once).
     #[inline(always)]
     pub fn row(&self, sx: i64, sy: i64) -> [F8; N] {
+        let lane = F8::from_fn(|i| i as f32);
         let mut f = [F8::splat(0.0); 3];
         for (k, f) in f.iter_mut().enumerate() {
             let [a, b, c] = self.edges[k];
-            // In f64, exact below 2^53: eight lanes of i64 have no vector
-            // conversion to f32.
-            let (e, step) = ((a * sx + b * sy + c) as f64, (a * SUBPIXEL) as f64);
-            *f = F8::from_fn(|i| (e + i as f64 * step) as f32 * self.q[k]);
+            let (e, step) = ((a * sx + b * sy + c) as f32, (a * SUBPIXEL) as f32);
+            *f = (F8::splat(e) + lane * F8::splat(step)) * F8::splat(self.q[k]);
         }
         let inv = F8::splat(1.0) / (f[0] + f[1] + f[2]);
         let v = &self.values;

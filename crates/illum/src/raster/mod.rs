@@ -26,6 +26,7 @@ pub mod mesh;
 mod packet;
 pub mod setup;
 mod shadow;
+mod store;
 mod tile;
 
 pub use shadow::ShadowMap;
@@ -404,8 +405,10 @@ impl<'a> Rasterizer<'a> {
                     if this.bins.iter().all(|b| b.start[k] == b.start[k + 1]) {
                         // Nothing drawn here: the background.
                         for py in 0..th {
-                            rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize]
-                                .fill(background);
+                            store::fill(
+                                &mut rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize],
+                                background,
+                            );
                         }
                         continue;
                     }
@@ -419,6 +422,7 @@ impl<'a> Rasterizer<'a> {
                     let tile = ([x0, y0], [tw, th]);
                     this.resolve(&raster, &mut scratch, rows, tile, background, &convert);
                 }
+                store::fence();
             });
     }
 
@@ -519,19 +523,20 @@ impl<'a> Rasterizer<'a> {
         convert: &impl Fn(Rgb) -> P,
     ) {
         let w = self.projection.width;
-        let mut last = (tile::NONE, background);
         for py in 0..th {
             let row = &mut rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize];
-            let first = (py * tw) as usize;
-            for (px, pixel) in row.iter_mut().enumerate() {
-                *pixel = match raster.seen(first + px) {
-                    None => background,
-                    Some(id) if id == last.0 => last.1,
-                    Some(id) => {
-                        last = (id, convert(self.flat(self.screen_triangle(id).1)));
-                        last.1
-                    }
-                };
+            let ids = raster.ids((py * tw) as usize..((py + 1) * tw) as usize);
+            let mut x = 0;
+            while x < ids.len() {
+                let id = ids[x];
+                let run = ids[x..].iter().take_while(|&&i| i == id).count();
+                let pixels = &mut row[x..x + run];
+                if id == tile::NONE {
+                    store::fill(pixels, background);
+                } else {
+                    pixels.fill(convert(self.flat(self.screen_triangle(id).1)));
+                }
+                x += run;
             }
         }
     }
@@ -564,7 +569,7 @@ impl<'a> Rasterizer<'a> {
                 let pixels = x..x + run;
                 x += run;
                 if id == tile::NONE {
-                    row[pixels].fill(background);
+                    store::fill(&mut row[pixels], background);
                     continue;
                 }
                 let sx = |i: usize| (x0 as usize + i) as i64 * setup::SUBPIXEL + ox;

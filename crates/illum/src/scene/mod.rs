@@ -192,9 +192,9 @@ const DEFAULT_FILES: &[(&str, &[u8])] = &[(
 
 /// Loads a scene file. Meshes are found relative to the file's folder.
 pub fn load(path: &Path) -> Result<Scene> {
-    let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+    let text = std::fs::read_to_string(path).map_err(|reason| Error::Io {
         path: path.to_path_buf(),
-        source,
+        reason,
     })?;
     let dir = path.parent().unwrap_or(Path::new("."));
     parse::parse(&text, path, &|rel| {
