@@ -14,6 +14,7 @@ use rayon::prelude::*;
 
 use crate::BadInput;
 use illum::geometry::{Bounds3, Mesh, Ray, Vec3};
+use illum::raster::{PixelFormat, Rgba8};
 use illum::trace::bvh::{Bvh, Primitive, Shape};
 
 #[derive(clap::Subcommand)]
@@ -150,15 +151,11 @@ fn bench_raster(args: RasterArgs) -> Result<()> {
     let mut r = Rasterizer::new(&scene, settings, rings, segments);
     let (w, h) = (scene.camera.width, scene.camera.height);
     let mut fb = vec![[0u8; 4]; (w * h) as usize];
-    // UNORM8, rounding to nearest: `as` saturates to [0, 255] (NaN to 0),
-    // so for v in [0, 1] this is truncation of 255 v + 0.5, and it clamps.
-    let unorm = |v: f32| (v * 255.0 + 0.5) as u8;
-    let convert = |l: illum::spectrum::Rgb| [unorm(l.r), unorm(l.g), unorm(l.b), 255];
     let mut times = Vec::new();
     pool.install(|| {
         for i in 0..args.warmup + args.frames {
             let t = Instant::now();
-            r.frame(&mut fb, convert);
+            r.frame(&mut fb, Rgba8);
             if i >= args.warmup {
                 times.push(t.elapsed().as_secs_f64() * 1e3);
             }
@@ -169,7 +166,7 @@ fn bench_raster(args: RasterArgs) -> Result<()> {
     let triangles = r.mesh.triangles.len();
     let covered = fb
         .iter()
-        .filter(|p| p[..3] != convert(scene.settings.background)[..3])
+        .filter(|p| p[..3] != Rgba8.pixel(scene.settings.background)[..3])
         .count();
     println!("renderer: illum raster ({})", shading.name());
     println!("threads: {}", pool.current_num_threads());

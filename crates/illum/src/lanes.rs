@@ -101,6 +101,14 @@ impl F8 {
         Self(r)
     }
 
+    /// The first eight values of `v`.
+    #[inline(always)]
+    pub fn load(v: &[f32]) -> Self {
+        let mut r = [0.0; WIDTH];
+        r.copy_from_slice(&v[..WIDTH]);
+        Self(r)
+    }
+
     #[inline(always)]
     fn map(self, f: impl Fn(f32) -> f32) -> Self {
         let mut r = self.0;

@@ -24,11 +24,13 @@
 mod corners;
 pub mod mesh;
 mod packet;
+mod pixel;
 pub mod setup;
 mod shadow;
 mod store;
 mod tile;
 
+pub use pixel::{PixelFormat, Rgba8};
 pub use shadow::ShadowMap;
 
 use std::time::Instant;
@@ -42,7 +44,7 @@ use packet::{Packets, ShadePoint};
 use setup::{Projection, ScreenTriangle, ScreenVertex};
 
 use crate::film::Film;
-use crate::lanes::{F8, V3, WIDTH};
+use crate::lanes::{F8, WIDTH};
 use crate::render::RenderStats;
 use crate::sampling::{PixelSampler, multi_jitter};
 use crate::scene::{Interaction, Scene};
@@ -194,6 +196,7 @@ struct Scratch {
     colours: CornerCache<3>,
     surfaces: CornerCache<6>,
     lanes: SurfaceLanes,
+    radiance_lanes: [Vec<f32>; 3],
 }
 
 /// Interpolated positions and normals (x, y, z of p, then of n) of a
@@ -226,16 +229,6 @@ impl SurfaceLanes {
         }
         self.tags[at..at + count].fill(tag);
         self.len += count;
-    }
-
-    /// The eight points from `i` on, as lanes of p and n.
-    #[inline(always)]
-    fn at(&self, i: usize) -> (V3<F8>, V3<F8>) {
-        let lane = |j: usize| F8::from_fn(|k| self.values[j][i + k]);
-        (
-            V3::from([lane(0), lane(1), lane(2)]),
-            V3::from([lane(3), lane(4), lane(5)]),
-        )
     }
 }
 
@@ -380,18 +373,14 @@ impl<'a> Rasterizer<'a> {
     }
 
     /// Draws one frame into `out` (row-major, `width × height`), each pixel
-    /// `convert`ed from the mean radiance of its samples.
-    pub fn frame<P: Copy + Send + Sync>(
-        &mut self,
-        out: &mut [P],
-        convert: impl Fn(Rgb) -> P + Sync,
-    ) {
+    /// the mean radiance of its samples in `format`.
+    pub fn frame<F: PixelFormat>(&mut self, out: &mut [F::Pixel], format: F) {
         let (w, h) = (self.projection.width, self.projection.height);
         assert_eq!(out.len(), (w * h) as usize);
         self.light();
         self.bin();
         let this = &*self;
-        let background = convert(this.settings.background);
+        let background = format.pixel(this.settings.background);
         let tiles_x = w.div_ceil(TILE);
         out.par_chunks_mut((w * TILE) as usize)
             .enumerate()
@@ -420,29 +409,29 @@ impl<'a> Rasterizer<'a> {
                         }
                     }
                     let tile = ([x0, y0], [tw, th]);
-                    this.resolve(&raster, &mut scratch, rows, tile, background, &convert);
+                    this.resolve(&raster, &mut scratch, rows, tile, background, &format);
                 }
                 store::fence();
             });
     }
 
     /// Writes the pixels of the tile (origin, size) into the band `rows`.
-    fn resolve<P: Copy>(
+    fn resolve<F: PixelFormat>(
         &self,
         raster: &tile::TileRaster,
         scratch: &mut Scratch,
-        rows: &mut [P],
+        rows: &mut [F::Pixel],
         ([x0, y0], [tw, th]): ([u32; 2], [u32; 2]),
-        background: P,
-        convert: &impl Fn(Rgb) -> P,
+        background: F::Pixel,
+        format: &F,
     ) {
         if self.samples.len() == 1 {
             let tile = ([x0, y0], [tw, th]);
             return match self.settings.shading {
                 ShadingMode::Flat => {
-                    self.resolve_flat(raster, rows, ([x0, tw], th), background, convert)
+                    self.resolve_flat(raster, rows, ([x0, tw], th), background, format)
                 }
-                _ => self.resolve_rows(raster, scratch, rows, tile, background, convert),
+                _ => self.resolve_rows(raster, scratch, rows, tile, background, format),
             };
         }
         // The radiance of every covered sample, in sample order.
@@ -490,7 +479,7 @@ impl<'a> Rasterizer<'a> {
             if spp == 1 {
                 for (px, pixel) in row.iter_mut().enumerate() {
                     *pixel = if raster.seen(first + px).is_some() {
-                        convert(*shown.next().unwrap())
+                        format.pixel(*shown.next().unwrap())
                     } else {
                         background
                     };
@@ -506,7 +495,7 @@ impl<'a> Rasterizer<'a> {
                         self.settings.background
                     };
                 }
-                *pixel = convert(sum / spp as f32);
+                *pixel = format.pixel(sum / spp as f32);
             }
         }
     }
@@ -514,13 +503,13 @@ impl<'a> Rasterizer<'a> {
     /// [`Rasterizer::resolve`] for flat shading with one sample per pixel:
     /// a pixel shows its triangle's polygon colour, converted once for a
     /// run of pixels that see the same triangle.
-    fn resolve_flat<P: Copy>(
+    fn resolve_flat<F: PixelFormat>(
         &self,
         raster: &tile::TileRaster,
-        rows: &mut [P],
+        rows: &mut [F::Pixel],
         ([x0, tw], th): ([u32; 2], u32),
-        background: P,
-        convert: &impl Fn(Rgb) -> P,
+        background: F::Pixel,
+        format: &F,
     ) {
         let w = self.projection.width;
         for py in 0..th {
@@ -534,7 +523,7 @@ impl<'a> Rasterizer<'a> {
                 if id == tile::NONE {
                     store::fill(pixels, background);
                 } else {
-                    pixels.fill(convert(self.flat(self.screen_triangle(id).1)));
+                    pixels.fill(format.pixel(self.flat(self.screen_triangle(id).1)));
                 }
                 x += run;
             }
@@ -545,14 +534,14 @@ impl<'a> Rasterizer<'a> {
     /// sample per pixel: each run of pixels of a row that sees one triangle
     /// is interpolated eight pixels at a time; Phong's points are then
     /// shaded eight at a time.
-    fn resolve_rows<P: Copy>(
+    fn resolve_rows<F: PixelFormat>(
         &self,
         raster: &tile::TileRaster,
         scratch: &mut Scratch,
-        rows: &mut [P],
+        rows: &mut [F::Pixel],
         ([x0, y0], [tw, th]): ([u32; 2], [u32; 2]),
-        background: P,
-        convert: &impl Fn(Rgb) -> P,
+        background: F::Pixel,
+        format: &F,
     ) {
         let w = self.projection.width;
         let (ox, oy) = self.samples[0];
@@ -587,10 +576,7 @@ impl<'a> Rasterizer<'a> {
                     let colours = |v: usize| self.colours[v].to_array();
                     let c = self.corners_cached(&mut scratch.colours, id, colours);
                     for i in pixels.step_by(WIDTH) {
-                        let [r, g, b] = c.row(sx(i), sy);
-                        for (k, pixel) in row[i..x.min(i + WIDTH)].iter_mut().enumerate() {
-                            *pixel = convert(Rgb::new(r.0[k], g.0[k], b.0[k]));
-                        }
+                        format.pixels(&c.row(sx(i), sy), &mut row[i..x.min(i + WIDTH)]);
                     }
                 }
             }
@@ -598,53 +584,91 @@ impl<'a> Rasterizer<'a> {
         if !phong {
             return;
         }
-        let radiance = self.shade_lanes(&scratch.lanes, &mut scratch.radiance);
-        let mut shown = radiance.iter();
+        let l = self.shade_lanes(&scratch.lanes, &mut scratch.radiance_lanes);
+        // The points are in pixel order: each run of covered pixels of a
+        // row shows the next points.
+        let mut next = 0;
         for py in 0..th {
             let row = &mut rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize];
             let ids = raster.ids((py * tw) as usize..((py + 1) * tw) as usize);
-            for (pixel, &id) in row.iter_mut().zip(ids) {
-                if id != tile::NONE {
-                    *pixel = convert(*shown.next().unwrap());
+            let mut x = 0;
+            while x < ids.len() {
+                let run = ids[x..].iter().take_while(|&&i| i != tile::NONE).count();
+                for i in (0..run).step_by(WIDTH) {
+                    let at = next + i;
+                    let lane = |c: &[f32]| F8::load(&c[at..at + WIDTH]);
+                    let lanes = [lane(&l[0]), lane(&l[1]), lane(&l[2])];
+                    format.pixels(&lanes, &mut row[x + i..x + run.min(i + WIDTH)]);
                 }
+                next += run;
+                x += run + 1;
             }
         }
     }
 
-    /// L_o at the points of `lanes` into `out`: eight at a time where the
-    /// material, the model and the lights have a form over lanes, else
-    /// through [`Rasterizer::shade_points`].
-    fn shade_lanes<'o>(&self, lanes: &SurfaceLanes, out: &'o mut Vec<Rgb>) -> &'o [Rgb] {
-        out.clear();
-        out.resize(lanes.len + WIDTH, Rgb::BLACK);
-        for i in (0..lanes.len).step_by(WIDTH) {
-            let count = WIDTH.min(lanes.len - i);
-            let material = lanes.tags[i];
-            let (p, n) = lanes.at(i);
-            match &self.packets {
-                Some(packets)
-                    if packets.supports(material)
-                        && lanes.tags[i..i + count].iter().all(|&m| m == material) =>
-                {
-                    let [r, g, b] = packets.lanes(p, n, material);
-                    for (k, o) in out[i..i + WIDTH].iter_mut().enumerate() {
-                        *o = Rgb::new(r.0[k], g.0[k], b.0[k]);
-                    }
-                }
-                _ => {
-                    let lane = |v: V3<F8>, k: usize| Vec3::new(v.x.0[k], v.y.0[k], v.z.0[k]);
-                    let points: Vec<ShadePoint> = (0..count)
-                        .map(|k| ShadePoint {
-                            p: lane(p, k),
-                            n: lane(n, k),
-                            material: lanes.tags[i + k],
-                        })
-                        .collect();
-                    self.shade_points(&points, &mut out[i..i + count]);
-                }
-            }
+    /// L_o (red, green, blue arrays) at the points of `lanes` into `out`:
+    /// runs of eight-point groups of one material that has a form over
+    /// lanes in lanes, the other groups through
+    /// [`Rasterizer::shade_points`].
+    fn shade_lanes<'o>(
+        &self,
+        lanes: &SurfaceLanes,
+        out: &'o mut [Vec<f32>; 3],
+    ) -> &'o [Vec<f32>; 3] {
+        let groups = lanes.len.div_ceil(WIDTH);
+        for c in out.iter_mut() {
+            c.clear();
+            // Room for eight values from any point on.
+            c.resize((groups + 1) * WIDTH, 0.0);
         }
-        &out[..lanes.len]
+        // The material of group g, if all its points share one that has a
+        // form over lanes.
+        let lane_material = |g: usize| {
+            let tags = &lanes.tags[g * WIDTH..lanes.len.min((g + 1) * WIDTH)];
+            let m = tags[0];
+            let packets = self.packets.as_ref()?;
+            (packets.supports(m) && tags.iter().all(|&t| t == m)).then_some(m)
+        };
+        let mut g = 0;
+        while g < groups {
+            let [r, gr, b] = out;
+            if let (Some(material), Some(packets)) = (lane_material(g), &self.packets) {
+                let end = (g + 1..groups)
+                    .find(|&h| lane_material(h) != Some(material))
+                    .unwrap_or(groups);
+                let range = g * WIDTH..end * WIDTH;
+                let arrays = |k: usize| &lanes.values[k][range.clone()];
+                packets.shade_arrays(
+                    material,
+                    [arrays(0), arrays(1), arrays(2)],
+                    [arrays(3), arrays(4), arrays(5)],
+                    [
+                        &mut r[range.clone()],
+                        &mut gr[range.clone()],
+                        &mut b[range.clone()],
+                    ],
+                );
+                g = end;
+                continue;
+            }
+            let (i, count) = (g * WIDTH, WIDTH.min(lanes.len - g * WIDTH));
+            let point = |k: usize| {
+                let v = |j: usize| lanes.values[j][i + k];
+                ShadePoint {
+                    p: Vec3::new(v(0), v(1), v(2)),
+                    n: Vec3::new(v(3), v(4), v(5)),
+                    material: lanes.tags[i + k],
+                }
+            };
+            let points: Vec<ShadePoint> = (0..count).map(point).collect();
+            let mut l = [Rgb::BLACK; WIDTH];
+            self.shade_points(&points, &mut l[..count]);
+            for (k, l) in l[..count].iter().enumerate() {
+                [r[i + k], gr[i + k], b[i + k]] = [l.r, l.g, l.b];
+            }
+            g += 1;
+        }
+        out
     }
 
     /// Triangle `id` set up to interpolate the values `of` its vertices,

@@ -78,34 +78,79 @@ impl<'a> Packets<'a> {
         debug_assert!(!points.is_empty() && points.len() <= WIDTH && out.len() == points.len());
         // Lanes beyond the points repeat the last one.
         let last = points.len() - 1;
-        let p = V3::from_fn(|i| points[i.min(last)].p);
-        let n = V3::from_fn(|i| points[i.min(last)].n);
-        let l = self.lanes(p, n, points[0].material);
+        let point = |i: usize| points[i.min(last)];
+        let p = [0, 1, 2].map(|c| F8::from_fn(|i| point(i).p[c]).0);
+        let n = [0, 1, 2].map(|c| F8::from_fn(|i| point(i).n[c]).0);
+        let mut l = [[0.0; WIDTH]; 3];
+        let [r, g, b] = &mut l;
+        self.shade_arrays(
+            points[0].material,
+            p.each_ref().map(|c| &c[..]),
+            n.each_ref().map(|c| &c[..]),
+            [r, g, b],
+        );
         for (i, o) in out.iter_mut().enumerate() {
-            *o = Rgb::new(l[0].0[i], l[1].0[i], l[2].0[i]);
+            *o = Rgb::new(l[0][i], l[1][i], l[2][i]);
         }
     }
 
-    /// L_o (red, green, blue lanes) of eight points of one supported
-    /// material, at positions `p` with normals `n`.
-    #[inline]
-    pub fn lanes(&self, p: V3<F8>, n: V3<F8>, material: u32) -> [F8; 3] {
-        dispatch(self, p, n, material)
+    /// L_o (into the red, green and blue arrays `out`) of points of one
+    /// supported material given as arrays of the x, y and z of their
+    /// positions `p` and normals `n`; all arrays of one length, a multiple
+    /// of eight.
+    pub fn shade_arrays(
+        &self,
+        material: u32,
+        p: [&[f32]; 3],
+        n: [&[f32]; 3],
+        out: [&mut [f32]; 3],
+    ) {
+        debug_assert!(p.iter().chain(&n).all(|a| a.len() == out[0].len()));
+        debug_assert!(
+            out[0].len().is_multiple_of(WIDTH) && out.iter().all(|a| a.len() == out[0].len())
+        );
+        dispatch(self, material, p, n, out)
     }
 }
 
-/// [`radiance`] compiled for the widest vectors the processor has.
-fn dispatch(packets: &Packets, p: V3<F8>, n: V3<F8>, material: u32) -> [F8; 3] {
+/// [`arrays`] compiled for the widest vectors the processor has (the
+/// whole loop, so that the lanes stay in wide registers).
+fn dispatch(
+    packets: &Packets,
+    material: u32,
+    p: [&[f32]; 3],
+    n: [&[f32]; 3],
+    out: [&mut [f32]; 3],
+) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         #[target_feature(enable = "avx2")]
-        fn wide(packets: &Packets, p: V3<F8>, n: V3<F8>, material: u32) -> [F8; 3] {
-            radiance(packets, p, n, material)
+        fn wide(
+            packets: &Packets,
+            material: u32,
+            p: [&[f32]; 3],
+            n: [&[f32]; 3],
+            out: [&mut [f32]; 3],
+        ) {
+            arrays(packets, material, p, n, out)
         }
         // SAFETY: the processor has AVX2, checked above.
-        return unsafe { wide(packets, p, n, material) };
+        return unsafe { wide(packets, material, p, n, out) };
     }
-    radiance(packets, p, n, material)
+    arrays(packets, material, p, n, out)
+}
+
+/// [`radiance`] over arrays, eight points at a time.
+#[inline(always)]
+fn arrays(packets: &Packets, material: u32, p: [&[f32]; 3], n: [&[f32]; 3], out: [&mut [f32]; 3]) {
+    let [r, g, b] = out;
+    for i in (0..r.len()).step_by(WIDTH) {
+        let lanes = |a: [&[f32]; 3]| V3::from(a.map(|c| F8::load(&c[i..i + WIDTH])));
+        let l = radiance(packets, lanes(p), lanes(n), material);
+        r[i..i + WIDTH].copy_from_slice(&l[0].0);
+        g[i..i + WIDTH].copy_from_slice(&l[1].0);
+        b[i..i + WIDTH].copy_from_slice(&l[2].0);
+    }
 }
 
 /// The local model at eight points: see the module's formula.
@@ -193,13 +238,17 @@ mod tests {
             Packets::new(s.camera.eye, &s.materials, &s.lights, &s.ambient).expect("delta lights");
         let mut rng = Rng::new(5);
         for _ in 0..500 {
-            let points: Vec<Vec3> = (0..2 * WIDTH).map(|_| rng.vec3(-1.5, 1.5)).collect();
-            let p = V3::from_fn(|i| points[i]);
-            let n = V3::from_fn(|i| points[WIDTH + i]);
-            let (a, b) = (dispatch(&packets, p, n, 0), radiance(&packets, p, n, 0));
-            for c in 0..3 {
-                for i in 0..WIDTH {
-                    assert_eq!(a[c].0[i].to_bits(), b[c].0[i].to_bits());
+            let values: Vec<f32> = (0..6 * WIDTH).map(|_| rng.vec3(-1.5, 1.5).x).collect();
+            let a = |k: usize| &values[k * WIDTH..(k + 1) * WIDTH];
+            let (p, n) = ([a(0), a(1), a(2)], [a(3), a(4), a(5)]);
+            let mut l = [[0.0; WIDTH]; 3];
+            let [r, g, b] = &mut l;
+            dispatch(&packets, 0, p, n, [r, g, b]);
+            let lanes = |a: [&[f32]; 3]| V3::from(a.map(F8::load));
+            let want = radiance(&packets, lanes(p), lanes(n), 0);
+            for (l, want) in l.iter().zip(want) {
+                for (a, b) in l.iter().zip(want.0) {
+                    assert_eq!(a.to_bits(), b.to_bits());
                 }
             }
         }
