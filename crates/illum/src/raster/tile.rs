@@ -90,6 +90,24 @@ impl TileRaster {
     /// Draws triangle `t` under the id `id` into the tile whose top-left
     /// pixel is (x0, y0).
     pub fn draw(&mut self, t: &ScreenTriangle, id: u64, x0: i64, y0: i64) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor has AVX2, checked above.
+            return unsafe { self.draw_wide(t, id, x0, y0) };
+        }
+        self.draw_in(t, id, x0, y0)
+    }
+
+    /// [`TileRaster::draw`] compiled for AVX2: the depth test of a row in
+    /// eight lanes (the same bits: no fused or approximate instructions).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn draw_wide(&mut self, t: &ScreenTriangle, id: u64, x0: i64, y0: i64) {
+        self.draw_in(t, id, x0, y0)
+    }
+
+    #[inline(always)]
+    fn draw_in(&mut self, t: &ScreenTriangle, id: u64, x0: i64, y0: i64) {
         let (x, y) = (t.x.map(|v| v as i64), t.y.map(|v| v as i64));
         // The pixels with a sample position inside the box, within the tile.
         let [ox_min, ox_max, oy_min, oy_max] = self.offset_box;
@@ -160,13 +178,15 @@ impl TileRaster {
     ) {
         let start = depth0 + first as f64 * step;
         if stride == 1 {
-            // Contiguous samples: without branches, so that it vectorizes.
+            // Contiguous samples: without branches, so that it vectorizes,
+            // and along the row in f32 (the row's start is exact to f32).
+            let (start, step) = (start as f32, step as f32);
             let range = row + first..row + last + 1;
             let samples = self.depth[range.clone()]
                 .iter_mut()
                 .zip(&mut self.seen[range]);
             for (k, (d, s)) in samples.enumerate() {
-                let depth = (start + k as i32 as f64 * step) as f32;
+                let depth = start + k as i32 as f32 * step;
                 let nearer = depth > *d;
                 *d = if nearer { depth } else { *d };
                 *s = if nearer { id } else { *s };
@@ -187,7 +207,7 @@ impl TileRaster {
 /// The pixels i ∈ [0, width) of a row where every edge value w_k + i·step_k
 /// is ≥ 0, as the first and last i, found exactly in integers: no pixel
 /// outside the triangle is visited.
-#[inline]
+#[inline(always)]
 fn span(w: [i64; 3], step: [i64; 3], width: usize) -> Option<(usize, usize)> {
     if width <= 4 {
         // Few pixels (small triangles): test each, no division needed.
@@ -209,4 +229,49 @@ fn span(w: [i64; 3], step: [i64; 3], width: usize) -> Option<(usize, usize)> {
         }
     }
     (first <= last).then_some((first as usize, last as usize))
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::Vec3;
+
+    use super::*;
+    use crate::raster::setup::{Projection, setup};
+    use crate::scene::Camera;
+    use crate::test_support::Rng;
+
+    #[test]
+    fn the_wide_and_the_baseline_instructions_draw_the_same_bits() {
+        // `draw` runs the AVX2 build where the processor has it; it must
+        // agree with the baseline build bit for bit, depths and ids, for
+        // overlapping triangles of all sizes, with one and two samples.
+        let cam = Camera::new(Vec3::ZERO, -Vec3::Z, Vec3::Y, 90.0, 64, 64).unwrap();
+        let proj = Projection::new(&cam, 1e-3);
+        let mut rng = Rng::new(3);
+        let (mut tris, mut table) = (Vec::new(), Vec::new());
+        for id in 0..400 {
+            let centre = rng.vec3(-1.0, 1.0) - 3.0 * Vec3::Z;
+            let size = if id % 4 == 0 { 1.0 } else { 0.1 };
+            let p = [0; 3].map(|_| centre + size * rng.vec3(-1.0, 1.0));
+            let clip = p.map(|v| proj.clip(v));
+            let vertices = clip.map(|c| proj.vertex(c));
+            setup(&proj, vertices, || clip, id, false, &mut tris, &mut table);
+        }
+        assert!(tris.len() > 300);
+        for offsets in [vec![(128, 128)], vec![(64, 64), (192, 192)]] {
+            let mut wide = TileRaster::new(64, &offsets);
+            let mut baseline = TileRaster::new(64, &offsets);
+            wide.clear(64, 64);
+            baseline.clear(64, 64);
+            for (i, t) in tris.iter().enumerate() {
+                wide.draw(t, i as u64, 0, 0);
+                baseline.draw_in(t, i as u64, 0, 0);
+            }
+            let covered = wide.seen.iter().filter(|&&s| s != NONE).count();
+            assert!(covered > 1000, "{covered} samples covered");
+            assert_eq!(wide.seen, baseline.seen);
+            let bits = |r: TileRaster| r.depths().iter().map(|d| d.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(wide), bits(baseline));
+        }
+    }
 }
