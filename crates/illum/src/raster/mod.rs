@@ -155,6 +155,8 @@ pub struct Rasterizer<'a> {
     vertices: Vec<ScreenVertex>,
     colours: Vec<Rgb>,
     bins: Vec<Bin>,
+    /// The points flat or Gouraud shading lights each frame, for that mode.
+    lit: Option<(ShadingMode, SurfaceLanes)>,
 }
 
 /// Triangles set up in one chunk of the scene, sorted by tile.
@@ -185,6 +187,7 @@ const CHUNK: [usize; 2] = [512, 8192];
 
 /// Polygons or vertices per parallel chunk of flat and Gouraud lighting.
 const LIGHT_CHUNK: usize = 1024;
+const _: () = assert!(LIGHT_CHUNK.is_multiple_of(WIDTH));
 
 /// Per-thread buffers of the resolve stage: the points the visible samples
 /// show, their radiance, and the triangles set up for interpolating vertex
@@ -218,6 +221,27 @@ impl SurfaceLanes {
         }
         self.tags.resize(room, 0);
         self.len = 0;
+    }
+
+    /// The points `point(k)`, k < count.
+    fn of(count: usize, point: impl Fn(usize) -> ShadePoint) -> Self {
+        let mut lanes = Self::default();
+        lanes.clear(count as u32);
+        for k in 0..count {
+            let q = point(k);
+            for (j, v) in q.p.to_array().into_iter().chain(q.n.to_array()).enumerate() {
+                lanes.values[j][k] = v;
+            }
+            lanes.tags[k] = q.material;
+        }
+        lanes.len = count;
+        lanes
+    }
+
+    /// The arrays of x, y, z of p and of n.
+    fn arrays(&self) -> [&[f32]; 6] {
+        let v = &self.values;
+        [&v[0], &v[1], &v[2], &v[3], &v[4], &v[5]]
     }
 
     /// Appends the first `count` lanes of `v` with material `tag`.
@@ -306,6 +330,7 @@ impl<'a> Rasterizer<'a> {
             vertices: Vec::new(),
             colours: Vec::new(),
             bins: Vec::new(),
+            lit: None,
         }
     }
 
@@ -356,7 +381,6 @@ impl<'a> Rasterizer<'a> {
             let material = points[i].material;
             let run = points[i..]
                 .iter()
-                .take(crate::lanes::WIDTH)
                 .take_while(|q| q.material == material)
                 .count();
             let (group, colours) = (&points[i..i + run], &mut out[i..i + run]);
@@ -584,7 +608,15 @@ impl<'a> Rasterizer<'a> {
         if !phong {
             return;
         }
-        let l = self.shade_lanes(&scratch.lanes, &mut scratch.radiance_lanes);
+        let lanes = &scratch.lanes;
+        for c in &mut scratch.radiance_lanes {
+            // Room for eight values from any point on.
+            c.clear();
+            c.resize(lanes.len.next_multiple_of(WIDTH) + WIDTH, 0.0);
+        }
+        let [r, g, b] = &mut scratch.radiance_lanes;
+        self.shade_lanes(lanes.arrays(), &lanes.tags[..lanes.len], [r, g, b]);
+        let l = &scratch.radiance_lanes;
         // The points are in pixel order: each run of covered pixels of a
         // row shows the next points.
         let mut next = 0;
@@ -606,38 +638,31 @@ impl<'a> Rasterizer<'a> {
         }
     }
 
-    /// L_o (red, green, blue arrays) at the points of `lanes` into `out`:
-    /// runs of eight-point groups of one material that has a form over
-    /// lanes in lanes, the other groups through
-    /// [`Rasterizer::shade_points`].
-    fn shade_lanes<'o>(
-        &self,
-        lanes: &SurfaceLanes,
-        out: &'o mut [Vec<f32>; 3],
-    ) -> &'o [Vec<f32>; 3] {
-        let groups = lanes.len.div_ceil(WIDTH);
-        for c in out.iter_mut() {
-            c.clear();
-            // Room for eight values from any point on.
-            c.resize((groups + 1) * WIDTH, 0.0);
-        }
+    /// L_o (into red, green and blue arrays) of the points given as the
+    /// arrays of the x, y, z of their positions and of their normals,
+    /// with materials `tags`: runs of eight-point groups of one material
+    /// that has a form over lanes in lanes, the other groups through
+    /// [`Rasterizer::shade_points`]. All arrays hold at least `tags.len()`
+    /// rounded up to a multiple of eight values.
+    fn shade_lanes(&self, values: [&[f32]; 6], tags: &[u32], out: [&mut [f32]; 3]) {
+        let groups = tags.len().div_ceil(WIDTH);
         // The material of group g, if all its points share one that has a
         // form over lanes.
         let lane_material = |g: usize| {
-            let tags = &lanes.tags[g * WIDTH..lanes.len.min((g + 1) * WIDTH)];
+            let tags = &tags[g * WIDTH..tags.len().min((g + 1) * WIDTH)];
             let m = tags[0];
             let packets = self.packets.as_ref()?;
             (packets.supports(m) && tags.iter().all(|&t| t == m)).then_some(m)
         };
+        let [r, gr, b] = out;
         let mut g = 0;
         while g < groups {
-            let [r, gr, b] = out;
             if let (Some(material), Some(packets)) = (lane_material(g), &self.packets) {
                 let end = (g + 1..groups)
                     .find(|&h| lane_material(h) != Some(material))
                     .unwrap_or(groups);
                 let range = g * WIDTH..end * WIDTH;
-                let arrays = |k: usize| &lanes.values[k][range.clone()];
+                let arrays = |k: usize| &values[k][range.clone()];
                 packets.shade_arrays(
                     material,
                     [arrays(0), arrays(1), arrays(2)],
@@ -651,13 +676,13 @@ impl<'a> Rasterizer<'a> {
                 g = end;
                 continue;
             }
-            let (i, count) = (g * WIDTH, WIDTH.min(lanes.len - g * WIDTH));
+            let (i, count) = (g * WIDTH, WIDTH.min(tags.len() - g * WIDTH));
             let point = |k: usize| {
-                let v = |j: usize| lanes.values[j][i + k];
+                let v = |j: usize| values[j][i + k];
                 ShadePoint {
                     p: Vec3::new(v(0), v(1), v(2)),
                     n: Vec3::new(v(3), v(4), v(5)),
-                    material: lanes.tags[i + k],
+                    material: tags[i + k],
                 }
             };
             let points: Vec<ShadePoint> = (0..count).map(point).collect();
@@ -668,7 +693,6 @@ impl<'a> Rasterizer<'a> {
             }
             g += 1;
         }
-        out
     }
 
     /// Triangle `id` set up to interpolate the values `of` its vertices,
@@ -686,44 +710,58 @@ impl<'a> Rasterizer<'a> {
 
     /// The per-frame lighting of flat polygons or Gouraud vertices.
     fn light(&mut self) {
+        let shading = self.settings.shading;
+        if shading == ShadingMode::Phong {
+            return;
+        }
+        if self.lit.as_ref().is_none_or(|(mode, _)| *mode != shading) {
+            self.lit = Some((shading, self.lit_points(shading)));
+        }
         let mut colours = std::mem::take(&mut self.colours);
+        let lit = &self.lit.as_ref().unwrap().1;
+        let clamp = shading == ShadingMode::Gouraud && self.settings.clamp_vertex_colours;
+        colours.clear();
+        colours.resize(lit.len, Rgb::BLACK);
+        colours
+            .par_chunks_mut(LIGHT_CHUNK)
+            .enumerate()
+            .for_each(|(chunk, out)| {
+                let points = chunk * LIGHT_CHUNK..chunk * LIGHT_CHUNK + out.len();
+                let lanes = points.start..points.end.next_multiple_of(WIDTH);
+                let values = lit.arrays().map(|v| &v[lanes.clone()]);
+                let mut l = [[0.0; LIGHT_CHUNK]; 3];
+                let [r, g, b] = &mut l;
+                self.shade_lanes(values, &lit.tags[points], [r, g, b]);
+                for (k, c) in out.iter_mut().enumerate() {
+                    *c = Rgb::new(l[0][k], l[1][k], l[2][k]);
+                    if clamp {
+                        *c = c.map(|x| x.clamp(0.0, 1.0));
+                    }
+                }
+            });
+        self.colours = colours;
+    }
+
+    /// The points flat shading (polygon centroids with face normals) or
+    /// Gouraud shading (vertices with vertex normals) lights.
+    fn lit_points(&self, shading: ShadingMode) -> SurfaceLanes {
         let mesh = &self.mesh;
-        let (count, clamp) = match self.settings.shading {
-            ShadingMode::Flat => (mesh.polygons.len(), false),
-            ShadingMode::Gouraud => (mesh.positions.len(), self.settings.clamp_vertex_colours),
-            ShadingMode::Phong => (0, false),
-        };
-        let point = |k: usize| match self.settings.shading {
-            ShadingMode::Flat => {
+        if shading == ShadingMode::Flat {
+            SurfaceLanes::of(mesh.polygons.len(), |k| {
                 let p = &mesh.polygons[k];
                 ShadePoint {
                     p: p.centroid,
                     n: p.normal,
                     material: p.material,
                 }
-            }
-            _ => ShadePoint {
+            })
+        } else {
+            SurfaceLanes::of(mesh.positions.len(), |k| ShadePoint {
                 p: mesh.positions[k],
                 n: mesh.normals[k],
                 material: self.vertex_material[k],
-            },
-        };
-        colours.clear();
-        colours.resize(count, Rgb::BLACK);
-        colours
-            .par_chunks_mut(LIGHT_CHUNK)
-            .enumerate()
-            .for_each(|(chunk, out)| {
-                let first = chunk * LIGHT_CHUNK;
-                let points: Vec<ShadePoint> = (first..first + out.len()).map(point).collect();
-                self.shade_points(&points, out);
-                if clamp {
-                    for c in out {
-                        *c = c.map(|x| x.clamp(0.0, 1.0));
-                    }
-                }
-            });
-        self.colours = colours;
+            })
+        }
     }
 
     /// The bin and the screen triangle of the id a tile keeps.

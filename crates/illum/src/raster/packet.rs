@@ -73,24 +73,30 @@ impl<'a> Packets<'a> {
         self.lanes[material as usize]
     }
 
-    /// L_o of up to eight points of one supported material into `out`.
+    /// L_o of points of one supported material into `out`.
     pub fn shade(&self, points: &[ShadePoint], out: &mut [Rgb]) {
-        debug_assert!(!points.is_empty() && points.len() <= WIDTH && out.len() == points.len());
-        // Lanes beyond the points repeat the last one.
-        let last = points.len() - 1;
-        let point = |i: usize| points[i.min(last)];
-        let p = [0, 1, 2].map(|c| F8::from_fn(|i| point(i).p[c]).0);
-        let n = [0, 1, 2].map(|c| F8::from_fn(|i| point(i).n[c]).0);
-        let mut l = [[0.0; WIDTH]; 3];
-        let [r, g, b] = &mut l;
+        debug_assert!(!points.is_empty() && out.len() == points.len());
+        // As arrays of a multiple of eight, the lanes beyond the points
+        // repeating the last one: x, y, z of p, of n, then r, g, b.
+        let len = points.len().next_multiple_of(WIDTH);
+        let mut arrays = vec![0.0; 9 * len];
+        let (inputs, outputs) = arrays.split_at_mut(6 * len);
+        for (i, q) in (0..len).map(|i| (i, &points[i.min(points.len() - 1)])) {
+            for (k, v) in q.p.to_array().into_iter().chain(q.n.to_array()).enumerate() {
+                inputs[k * len + i] = v;
+            }
+        }
+        let a: Vec<&[f32]> = inputs.chunks(len).collect();
+        let mut l = outputs.chunks_mut(len);
+        let (r, g, b) = (l.next().unwrap(), l.next().unwrap(), l.next().unwrap());
         self.shade_arrays(
             points[0].material,
-            p.each_ref().map(|c| &c[..]),
-            n.each_ref().map(|c| &c[..]),
+            [a[0], a[1], a[2]],
+            [a[3], a[4], a[5]],
             [r, g, b],
         );
         for (i, o) in out.iter_mut().enumerate() {
-            *o = Rgb::new(l[0][i], l[1][i], l[2][i]);
+            *o = Rgb::new(r[i], g[i], b[i]);
         }
     }
 

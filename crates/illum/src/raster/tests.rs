@@ -474,3 +474,33 @@ fn eight_lanes_shade_as_the_local_model_does_point_by_point() {
     }
     assert!(worst < 1e-4, "worst relative difference {worst}");
 }
+
+#[test]
+fn a_rasterizer_switched_to_another_mode_draws_what_a_new_one_does() {
+    // The points flat and Gouraud shading light are kept between frames,
+    // for the mode they were made for.
+    let mut s = crate::scene::default_scene().unwrap();
+    s.camera = s.camera.with_resolution(48, 32).unwrap();
+    let draw = |r: &mut Rasterizer| {
+        let mut image = vec![Rgb::BLACK; 48 * 32];
+        r.frame(&mut image, |l| l);
+        image
+    };
+    let fresh = |shading| {
+        let settings = RasterSettings {
+            shading,
+            ..RasterSettings::of(&s.settings)
+        };
+        draw(&mut Rasterizer::new(&s, settings, 8, 16))
+    };
+    let mut r = Rasterizer::new(&s, RasterSettings::of(&s.settings), 8, 16);
+    for shading in [
+        ShadingMode::Flat,
+        ShadingMode::Gouraud,
+        ShadingMode::Phong,
+        ShadingMode::Flat,
+    ] {
+        r.settings.shading = shading;
+        assert_eq!(draw(&mut r), fresh(shading), "{shading:?}");
+    }
+}
