@@ -26,8 +26,8 @@ pub mod mesh;
 mod packet;
 mod pixel;
 pub mod setup;
+mod memory;
 mod shadow;
-mod store;
 mod tile;
 
 pub use pixel::{PixelFormat, Rgba8};
@@ -184,6 +184,9 @@ impl Bin {
 /// Triangles per chunk of the setup stage: a few chunks per thread, within
 /// these bounds (the image does not depend on it: draw order is kept).
 const CHUNK: [usize; 2] = [512, 8192];
+
+/// How many triangles ahead a tile's drawing loop prefetches.
+const PREFETCH: usize = 8;
 
 /// Polygons or vertices per parallel chunk of flat and Gouraud lighting.
 const LIGHT_CHUNK: usize = 1024;
@@ -418,7 +421,7 @@ impl<'a> Rasterizer<'a> {
                     if this.bins.iter().all(|b| b.start[k] == b.start[k + 1]) {
                         // Nothing drawn here: the background.
                         for py in 0..th {
-                            store::fill(
+                            memory::fill(
                                 &mut rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize],
                                 background,
                             );
@@ -427,7 +430,12 @@ impl<'a> Rasterizer<'a> {
                     }
                     raster.clear(tw, th);
                     for (b, bin) in this.bins.iter().enumerate() {
-                        for &i in &bin.order[bin.start[k] as usize..bin.start[k + 1] as usize] {
+                        let order = &bin.order[bin.start[k] as usize..bin.start[k + 1] as usize];
+                        for (j, &i) in order.iter().enumerate() {
+                            // A tile's triangles lie scattered in memory.
+                            if let Some(&ahead) = order.get(j + PREFETCH) {
+                                memory::prefetch(&bin.triangles[ahead as usize]);
+                            }
                             let t = &bin.triangles[i as usize];
                             raster.draw(t, Bin::id(b, i), x0 as i64, y0 as i64);
                         }
@@ -435,7 +443,7 @@ impl<'a> Rasterizer<'a> {
                     let tile = ([x0, y0], [tw, th]);
                     this.resolve(&raster, &mut scratch, rows, tile, background, &format);
                 }
-                store::fence();
+                memory::fence();
             });
     }
 
@@ -545,7 +553,7 @@ impl<'a> Rasterizer<'a> {
                 let run = ids[x..].iter().take_while(|&&i| i == id).count();
                 let pixels = &mut row[x..x + run];
                 if id == tile::NONE {
-                    store::fill(pixels, background);
+                    memory::fill(pixels, background);
                 } else {
                     pixels.fill(format.pixel(self.flat(self.screen_triangle(id).1)));
                 }
@@ -582,7 +590,7 @@ impl<'a> Rasterizer<'a> {
                 let pixels = x..x + run;
                 x += run;
                 if id == tile::NONE {
-                    store::fill(&mut row[pixels], background);
+                    memory::fill(&mut row[pixels], background);
                     continue;
                 }
                 let sx = |i: usize| (x0 as usize + i) as i64 * setup::SUBPIXEL + ox;

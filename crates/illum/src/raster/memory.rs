@@ -1,7 +1,8 @@
-//! Writing the frame: runs of one value (the background) with
-//! non-temporal stores. A frame is written once per frame and not read
+//! Memory traffic: runs of one value (the background) written with
+//! non-temporal stores (a frame is written once per frame and not read
 //! back by the rasterizer, so storing past the caches saves reading each
-//! line in before overwriting it.
+//! line in before overwriting it), and prefetches of what a loop will
+//! read a little later.
 
 /// `dst.fill(value)`, streamed where the pixel is 4 bytes and the run is
 /// long; [`fence`] before other threads read the frame.
@@ -42,5 +43,17 @@ pub fn fence() {
     // SAFETY: SSE is part of x86_64.
     unsafe {
         std::arch::x86_64::_mm_sfence()
+    };
+}
+
+/// Asks for the cache line holding `value` to be loaded: for scattered
+/// reads known a few iterations ahead (a tile's triangles).
+#[inline(always)]
+pub fn prefetch<T>(value: &T) {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: a prefetch has no effect on memory; SSE is part of x86_64.
+    unsafe {
+        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
+        _mm_prefetch::<_MM_HINT_T0>(value as *const T as *const i8)
     };
 }
