@@ -83,17 +83,28 @@ impl<const N: usize> Corners<N> {
         out
     }
 
-    /// [`Corners::at`] for the eight samples (sx + i · 256, sy), i = 0..8,
-    /// of a row, in lanes (the edge values rounded twice to f32, at sx and
-    /// in the step, instead of once).
+    /// The start of a row at the sample (sx, sy): each f_k there and its
+    /// step from one pixel to the next, for [`Corners::row`].
     #[inline(always)]
-    pub fn row(&self, sx: i64, sy: i64) -> [F8; N] {
-        let lane = F8::from_fn(|i| i as f32);
-        let mut f = [F8::splat(0.0); 3];
-        for (k, f) in f.iter_mut().enumerate() {
+    pub fn row_start(&self, sx: i64, sy: i64) -> [[f32; 2]; 3] {
+        let mut start = [[0.0; 2]; 3];
+        for (k, s) in start.iter_mut().enumerate() {
             let [a, b, c] = self.edges[k];
-            let (e, step) = ((a * sx + b * sy + c) as f32, (a * SUBPIXEL) as f32);
-            *f = (F8::splat(e) + lane * F8::splat(step)) * F8::splat(self.q[k]);
+            let e = a * sx + b * sy + c;
+            *s = [e as f32 * self.q[k], (a * SUBPIXEL) as f32 * self.q[k]];
+        }
+        start
+    }
+
+    /// The values at the eight pixels i, i + 1, …, i + 7 of the row that
+    /// `start` ([`Corners::row_start`]) begins, in lanes (the edge weights
+    /// stepped in f32, where [`Corners::at`] computes each exactly).
+    #[inline(always)]
+    pub fn row(&self, start: &[[f32; 2]; 3], i: usize) -> [F8; N] {
+        let lane = F8::from_fn(|k| (i + k) as f32);
+        let mut f = [F8::splat(0.0); 3];
+        for (f, [f0, step]) in f.iter_mut().zip(*start) {
+            *f = F8::splat(f0) + lane * F8::splat(step);
         }
         let inv = F8::splat(1.0) / (f[0] + f[1] + f[2]);
         let v = &self.values;

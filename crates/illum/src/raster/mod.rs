@@ -22,11 +22,11 @@
 //! number of threads.
 
 mod corners;
+mod memory;
 pub mod mesh;
 mod packet;
 mod pixel;
 pub mod setup;
-mod memory;
 mod shadow;
 mod tile;
 
@@ -600,15 +600,17 @@ impl<'a> Rasterizer<'a> {
                         [p.x, p.y, p.z, n.x, n.y, n.z]
                     };
                     let c = self.corners_cached(&mut scratch.surfaces, id, surface);
-                    for i in pixels.step_by(WIDTH) {
-                        let count = WIDTH.min(x - i);
-                        scratch.lanes.push(c.row(sx(i), sy), count, c.tag);
+                    let start = c.row_start(sx(pixels.start), sy);
+                    for i in (0..run).step_by(WIDTH) {
+                        let count = WIDTH.min(run - i);
+                        scratch.lanes.push(c.row(&start, i), count, c.tag);
                     }
                 } else {
                     let colours = |v: usize| self.colours[v].to_array();
                     let c = self.corners_cached(&mut scratch.colours, id, colours);
-                    for i in pixels.step_by(WIDTH) {
-                        format.pixels(&c.row(sx(i), sy), &mut row[i..x.min(i + WIDTH)]);
+                    let start = c.row_start(sx(pixels.start), sy);
+                    for (i, out) in row[pixels].chunks_mut(WIDTH).enumerate() {
+                        format.pixels(&c.row(&start, i * WIDTH), out);
                     }
                 }
             }
