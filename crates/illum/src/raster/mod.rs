@@ -848,7 +848,7 @@ impl<'a> Rasterizer<'a> {
         let (w, h) = (proj.width as i64, proj.height as i64);
         let tiles_x = proj.width.div_ceil(TILE) as i64;
         let tiles_y = proj.height.div_ceil(TILE) as i64;
-        let tile_fixed = TILE as i64 * setup::SUBPIXEL;
+        let samples = tile::SampleBox::of(&self.samples);
         let n = self.mesh.triangles.len();
         let chunk = n
             .div_ceil(4 * rayon::current_num_threads())
@@ -872,18 +872,14 @@ impl<'a> Rasterizer<'a> {
                 // The tiles each triangle's box touches, counted, then the
                 // triangles grouped by tile (counting sort, order kept).
                 bin.ranges.clear();
+                // A triangle with no sample position in its box on the
+                // screen (most of the million) is drawn nowhere.
                 bin.ranges.extend(bin.triangles.iter().map(|t| {
-                    let (x0, x1) = (t.x.iter().min().unwrap(), t.x.iter().max().unwrap());
-                    let (y0, y1) = (t.y.iter().min().unwrap(), t.y.iter().max().unwrap());
-                    let visible = *x1 >= 0
-                        && *y1 >= 0
-                        && (*x0 as i64) < w * setup::SUBPIXEL
-                        && (*y0 as i64) < h * setup::SUBPIXEL;
-                    let tx =
-                        |v: i32| (v as i64).div_euclid(tile_fixed).clamp(0, tiles_x - 1) as u32;
-                    let ty =
-                        |v: i32| (v as i64).div_euclid(tile_fixed).clamp(0, tiles_y - 1) as u32;
-                    visible.then(|| [tx(*x0), tx(*x1), ty(*y0), ty(*y1)])
+                    let [(px0, px1), (py0, py1)] = samples.pixels(t);
+                    let (px0, px1) = (px0.max(0), px1.min(w - 1));
+                    let (py0, py1) = (py0.max(0), py1.min(h - 1));
+                    let tile = |p: i64| (p / TILE as i64) as u32;
+                    (px0 <= px1 && py0 <= py1).then(|| [tile(px0), tile(px1), tile(py0), tile(py1)])
                 }));
                 bin.start.clear();
                 bin.start.resize((tiles_x * tiles_y) as usize + 1, 0);

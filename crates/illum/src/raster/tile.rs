@@ -20,7 +20,7 @@ pub struct TileRaster {
     /// Where pixel p samples: p·256 + o for these offsets o, and their
     /// least and greatest x and y.
     offsets: Vec<(i64, i64)>,
-    offset_box: [i64; 4],
+    offset_box: SampleBox,
     width: u32,
     height: u32,
     /// Per sample: 1/w of the nearest triangle (0: none yet).
@@ -32,23 +32,49 @@ pub struct TileRaster {
 /// No triangle.
 pub const NONE: u64 = u64::MAX;
 
+/// The least and greatest offsets of the samples within a pixel, x then y
+/// (in 1/256 pixel).
+#[derive(Clone, Copy, Debug)]
+pub struct SampleBox([[i64; 2]; 2]);
+
+impl SampleBox {
+    pub fn of(offsets: &[(i64, i64)]) -> Self {
+        let range = |v: &dyn Fn(&(i64, i64)) -> i64| {
+            let values = offsets.iter().map(v);
+            [values.clone().min().unwrap(), values.max().unwrap()]
+        };
+        Self([range(&|o| o.0), range(&|o| o.1)])
+    }
+
+    /// The first and last pixel, in x and in y, of the pixels with a
+    /// sample position in the bounding box of `t`: outside them no sample
+    /// can be inside `t` (if first > last, none is).
+    #[inline(always)]
+    pub fn pixels(&self, t: &ScreenTriangle) -> [(i64, i64); 2] {
+        let range = |v: [i32; 3], [o_min, o_max]: [i64; 2]| {
+            let (lo, hi) = (
+                v[0].min(v[1]).min(v[2]) as i64,
+                v[0].max(v[1]).max(v[2]) as i64,
+            );
+            (
+                (lo - o_max + SUBPIXEL - 1).div_euclid(SUBPIXEL),
+                (hi - o_min).div_euclid(SUBPIXEL),
+            )
+        };
+        [range(t.x, self.0[0]), range(t.y, self.0[1])]
+    }
+}
+
 impl TileRaster {
     /// A tile of at most `side × side` pixels, each sampled at `offsets`
     /// (in 1/256 pixel).
     pub fn new(side: u32, offsets: &[(i64, i64)]) -> Self {
         let spp = offsets.len();
         let n = (side * side) as usize * spp;
-        let xs = offsets.iter().map(|o| o.0);
-        let ys = offsets.iter().map(|o| o.1);
         Self {
             spp,
             offsets: offsets.to_vec(),
-            offset_box: [
-                xs.clone().min().unwrap(),
-                xs.max().unwrap(),
-                ys.clone().min().unwrap(),
-                ys.max().unwrap(),
-            ],
+            offset_box: SampleBox::of(offsets),
             width: side,
             height: side,
             depth: vec![0.0; n],
@@ -110,13 +136,9 @@ impl TileRaster {
     fn draw_in(&mut self, t: &ScreenTriangle, id: u64, x0: i64, y0: i64) {
         let (x, y) = (t.x.map(|v| v as i64), t.y.map(|v| v as i64));
         // The pixels with a sample position inside the box, within the tile.
-        let [ox_min, ox_max, oy_min, oy_max] = self.offset_box;
-        let first = |lo: i64, o: i64| (lo - o + SUBPIXEL - 1).div_euclid(SUBPIXEL);
-        let last = |hi: i64, o: i64| (hi - o).div_euclid(SUBPIXEL);
-        let px0 = (first(x[0].min(x[1]).min(x[2]), ox_max) - x0).max(0);
-        let px1 = (last(x[0].max(x[1]).max(x[2]), ox_min) - x0).min(self.width as i64 - 1);
-        let py0 = (first(y[0].min(y[1]).min(y[2]), oy_max) - y0).max(0);
-        let py1 = (last(y[0].max(y[1]).max(y[2]), oy_min) - y0).min(self.height as i64 - 1);
+        let [px, py] = self.offset_box.pixels(t);
+        let (px0, px1) = ((px.0 - x0).max(0), (px.1 - x0).min(self.width as i64 - 1));
+        let (py0, py1) = ((py.0 - y0).max(0), (py.1 - y0).min(self.height as i64 - 1));
         if px0 > px1 || py0 > py1 {
             return;
         }
