@@ -217,8 +217,8 @@ struct SurfaceLanes {
 
 impl SurfaceLanes {
     /// Empties the buffers, with room for `capacity` points.
-    fn clear(&mut self, capacity: u32) {
-        let room = capacity as usize + WIDTH;
+    fn clear(&mut self, capacity: usize) {
+        let room = capacity + WIDTH;
         for v in &mut self.values {
             v.resize(room, 0.0);
         }
@@ -229,7 +229,7 @@ impl SurfaceLanes {
     /// The points `point(k)`, k < count.
     fn of(count: usize, point: impl Fn(usize) -> ShadePoint) -> Self {
         let mut lanes = Self::default();
-        lanes.clear(count as u32);
+        lanes.clear(count);
         for k in 0..count {
             let q = point(k);
             for (j, v) in q.p.to_array().into_iter().chain(q.n.to_array()).enumerate() {
@@ -470,27 +470,19 @@ impl<'a> Rasterizer<'a> {
         scratch.radiance.clear();
         let tile = ([x0, y0], [tw, th]);
         match self.settings.shading {
-            ShadingMode::Flat => self.each_seen(raster, tile, |_, _, _, _, t| {
-                scratch.radiance.push(self.flat(t));
+            ShadingMode::Flat => self.each_seen(raster, tile, |_, _, id| {
+                scratch.radiance.push(self.flat(id));
             }),
-            ShadingMode::Gouraud => self.each_seen(raster, tile, |sx, sy, id, bin, t| {
-                let colours = |v: usize| self.colours[v].to_array();
-                let corners = scratch
-                    .colours
-                    .get(id, || self.corners(id, bin, t, colours));
+            ShadingMode::Gouraud => self.each_seen(raster, tile, |sx, sy, id| {
+                let corners = self.corners_cached(&mut scratch.colours, id, |v| self.colour_of(v));
                 let [r, g, b] = corners.at(sx, sy);
                 scratch.radiance.push(Rgb::new(r, g, b));
             }),
             ShadingMode::Phong => {
                 scratch.points.clear();
-                self.each_seen(raster, tile, |sx, sy, id, bin, t| {
-                    let surface = |v: usize| {
-                        let (p, n) = (self.mesh.positions[v], self.mesh.normals[v]);
-                        [p.x, p.y, p.z, n.x, n.y, n.z]
-                    };
-                    let corners = scratch
-                        .surfaces
-                        .get(id, || self.corners(id, bin, t, surface));
+                self.each_seen(raster, tile, |sx, sy, id| {
+                    let corners =
+                        self.corners_cached(&mut scratch.surfaces, id, |v| self.surface_of(v));
                     let [px, py, pz, nx, ny, nz] = corners.at(sx, sy);
                     scratch.points.push(ShadePoint {
                         p: Vec3::new(px, py, pz),
@@ -508,16 +500,6 @@ impl<'a> Rasterizer<'a> {
         for py in 0..th {
             let row = &mut rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize];
             let first = py as usize * tw as usize * spp;
-            if spp == 1 {
-                for (px, pixel) in row.iter_mut().enumerate() {
-                    *pixel = if raster.seen(first + px).is_some() {
-                        format.pixel(*shown.next().unwrap())
-                    } else {
-                        background
-                    };
-                }
-                continue;
-            }
             for (px, pixel) in row.iter_mut().enumerate() {
                 let mut sum = Rgb::BLACK;
                 for s in first + px * spp..first + (px + 1) * spp {
@@ -547,17 +529,12 @@ impl<'a> Rasterizer<'a> {
         for py in 0..th {
             let row = &mut rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize];
             let ids = raster.ids((py * tw) as usize..((py + 1) * tw) as usize);
-            let mut x = 0;
-            while x < ids.len() {
-                let id = ids[x];
-                let run = ids[x..].iter().take_while(|&&i| i == id).count();
-                let pixels = &mut row[x..x + run];
+            for (id, pixels) in tile::runs(ids) {
                 if id == tile::NONE {
-                    memory::fill(pixels, background);
+                    memory::fill(&mut row[pixels], background);
                 } else {
-                    pixels.fill(format.pixel(self.flat(self.screen_triangle(id).1)));
+                    row[pixels].fill(format.pixel(self.flat(id)));
                 }
-                x += run;
             }
         }
     }
@@ -578,37 +555,28 @@ impl<'a> Rasterizer<'a> {
         let w = self.projection.width;
         let (ox, oy) = self.samples[0];
         let phong = self.settings.shading == ShadingMode::Phong;
-        scratch.lanes.clear(tw * th);
+        scratch.lanes.clear((tw * th) as usize);
         for py in 0..th {
             let row = &mut rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize];
             let ids = raster.ids((py * tw) as usize..((py + 1) * tw) as usize);
             let sy = (y0 + py) as i64 * setup::SUBPIXEL + oy;
-            let mut x = 0;
-            while x < ids.len() {
-                let id = ids[x];
-                let run = ids[x..].iter().take_while(|&&i| i == id).count();
-                let pixels = x..x + run;
-                x += run;
+            for (id, pixels) in tile::runs(ids) {
                 if id == tile::NONE {
                     memory::fill(&mut row[pixels], background);
                     continue;
                 }
-                let sx = |i: usize| (x0 as usize + i) as i64 * setup::SUBPIXEL + ox;
+                let sx = (x0 as usize + pixels.start) as i64 * setup::SUBPIXEL + ox;
                 if phong {
-                    let surface = |v: usize| {
-                        let (p, n) = (self.mesh.positions[v], self.mesh.normals[v]);
-                        [p.x, p.y, p.z, n.x, n.y, n.z]
-                    };
-                    let c = self.corners_cached(&mut scratch.surfaces, id, surface);
-                    let start = c.row_start(sx(pixels.start), sy);
+                    let c = self.corners_cached(&mut scratch.surfaces, id, |v| self.surface_of(v));
+                    let start = c.row_start(sx, sy);
+                    let run = pixels.len();
                     for i in (0..run).step_by(WIDTH) {
                         let count = WIDTH.min(run - i);
                         scratch.lanes.push(c.row(&start, i), count, c.tag);
                     }
                 } else {
-                    let colours = |v: usize| self.colours[v].to_array();
-                    let c = self.corners_cached(&mut scratch.colours, id, colours);
-                    let start = c.row_start(sx(pixels.start), sy);
+                    let c = self.corners_cached(&mut scratch.colours, id, |v| self.colour_of(v));
+                    let start = c.row_start(sx, sy);
                     for (i, out) in row[pixels].chunks_mut(WIDTH).enumerate() {
                         format.pixels(&c.row(&start, i * WIDTH), out);
                     }
@@ -714,8 +682,20 @@ impl<'a> Rasterizer<'a> {
         id: u64,
         of: impl Fn(usize) -> [f32; N],
     ) -> &'c Corners<N> {
-        let (bin, t) = self.screen_triangle(id);
-        cache.get(id, || self.corners(id, bin, t, of))
+        cache.get(id, || self.corners(id, of))
+    }
+
+    /// Vertex `v`'s colour, as Gouraud shading interpolates it.
+    #[inline(always)]
+    fn colour_of(&self, v: usize) -> [f32; 3] {
+        self.colours[v].to_array()
+    }
+
+    /// Vertex `v`'s position and normal, as Phong shading interpolates them.
+    #[inline(always)]
+    fn surface_of(&self, v: usize) -> [f32; 6] {
+        let (p, n) = (self.mesh.positions[v], self.mesh.normals[v]);
+        [p.x, p.y, p.z, n.x, n.y, n.z]
     }
 
     /// The per-frame lighting of flat polygons or Gouraud vertices.
@@ -781,19 +761,20 @@ impl<'a> Rasterizer<'a> {
         (bin, &bin.triangles[(id & 0xffff_ffff) as usize])
     }
 
-    /// The colour of a flat-shaded triangle: its polygon's.
+    /// The colour of the flat-shaded triangle of id `id`: its polygon's.
     #[inline]
-    fn flat(&self, t: &ScreenTriangle) -> Rgb {
+    fn flat(&self, id: u64) -> Rgb {
+        let t = self.screen_triangle(id).1;
         self.colours[self.mesh.triangle_polygon[t.triangle as usize] as usize]
     }
 
-    /// Calls `f` with the fixed-point position, the id, the bin and the
-    /// screen triangle of every covered sample of the tile, in sample order.
-    fn each_seen<'b>(
-        &'b self,
+    /// Calls `f` with the fixed-point position and the triangle id of every
+    /// covered sample of the tile, in sample order.
+    fn each_seen(
+        &self,
         raster: &tile::TileRaster,
         ([x0, y0], [tw, th]): ([u32; 2], [u32; 2]),
-        mut f: impl FnMut(i64, i64, u64, &'b Bin, &'b ScreenTriangle),
+        mut f: impl FnMut(i64, i64, u64),
     ) {
         let mut s = 0;
         for py in 0..th as i64 {
@@ -804,8 +785,7 @@ impl<'a> Rasterizer<'a> {
                 );
                 for &(ox, oy) in &self.samples {
                     if let Some(id) = raster.seen(s) {
-                        let (bin, t) = self.screen_triangle(id);
-                        f(x + ox, y + oy, id, bin, t);
+                        f(x + ox, y + oy, id);
                     }
                     s += 1;
                 }
@@ -813,17 +793,11 @@ impl<'a> Rasterizer<'a> {
         }
     }
 
-    /// Screen triangle `t` (id `id`, in `bin`) set up to interpolate the
-    /// values `of` each vertex of its scene triangle, tagged with its
-    /// material.
+    /// The screen triangle of id `id` set up to interpolate the values
+    /// `of` each vertex of its scene triangle, tagged with its material.
     #[inline]
-    fn corners<const N: usize>(
-        &self,
-        id: u64,
-        bin: &Bin,
-        t: &ScreenTriangle,
-        of: impl Fn(usize) -> [f32; N],
-    ) -> Corners<N> {
+    fn corners<const N: usize>(&self, id: u64, of: impl Fn(usize) -> [f32; N]) -> Corners<N> {
+        let (bin, t) = self.screen_triangle(id);
         let mesh = &self.mesh;
         let vertices = mesh.triangles[t.triangle as usize].map(|v| of(v as usize));
         let polygon = mesh.triangle_polygon[t.triangle as usize];

@@ -32,6 +32,18 @@ pub struct TileRaster {
 /// No triangle.
 pub const NONE: u64 = u64::MAX;
 
+/// The runs of equal ids along `ids` (a row of samples): each id and the
+/// range it covers, in order.
+pub fn runs(ids: &[u64]) -> impl Iterator<Item = (u64, std::ops::Range<usize>)> + '_ {
+    let mut x = 0;
+    std::iter::from_fn(move || {
+        let id = *ids.get(x)?;
+        let run = ids[x..].iter().take_while(|&&i| i == id).count();
+        x += run;
+        Some((id, x - run..x))
+    })
+}
+
 /// The least and greatest offsets of the samples within a pixel, x then y
 /// (in 1/256 pixel).
 #[derive(Clone, Copy, Debug)]
