@@ -37,6 +37,13 @@ pub fn hash_to_unit(pixel: u64, sample: u64, dimension: u64, seed: u64) -> f32 {
     (hash4(pixel, sample, dimension, seed) >> 40) as f32 * (1.0 / (1u64 << 24) as f32)
 }
 
+/// The low 24 bits as a uniform number in [0, 1) (exactly representable
+/// as f32, never 1).
+#[inline]
+fn unit(bits: u64) -> f32 {
+    (bits & 0xFF_FFFF) as f32 * (1.0 / (1u64 << 24) as f32)
+}
+
 /// A pseudo-random permutation of [0, len): element `i` under pattern `p`.
 /// A bijective hash on the smallest power-of-two domain that covers `len`,
 /// applied until the value falls inside [0, len) ("cycle walking").
@@ -161,21 +168,32 @@ impl SamplerKind {
 /// pixel `pixel`. Dimensions 0 and 1 are the stratified position inside
 /// the pixel; every later dimension is an independent uniform number, or
 /// with [`SamplerKind::Sobol`] a scrambled Sobol coordinate.
+///
+/// The key (pixel, sample, seed) is hashed once, when the sampler is made;
+/// dimension k is then one mix of key + k·φ (φ = 2⁶⁴ / golden ratio), the
+/// splitmix64 sequence started at the key: a pure function of (pixel,
+/// sample, dimension, seed) that costs one 64-bit mix per number.
 #[derive(Clone, Debug)]
 pub struct PixelSampler {
-    seed: u64,
-    pixel: u64,
+    /// The hash of (pixel, sample, seed): the independent numbers' stream.
+    stream: u64,
+    /// The hash of (pixel, seed): the pixel's patterns (its stratification
+    /// of the pixel area and its Sobol scrambles), shared by its samples.
+    pattern: u64,
     sample: u32,
     count: u32,
     dimension: u64,
     kind: SamplerKind,
 }
 
+/// 2⁶⁴ / φ, the splitmix64 increment.
+const GOLDEN: u64 = 0x9E37_79B9_7F4A_7C15;
+
 impl PixelSampler {
     pub fn new(seed: u64, pixel: u64, sample: u32, count: u32) -> Self {
         Self {
-            seed,
-            pixel,
+            stream: hash4(pixel, sample as u64, 0x5EED_57EA, seed),
+            pattern: hash4(pixel, 0, 0x9A77_E64E, seed),
             sample,
             count,
             dimension: 2,
@@ -188,9 +206,20 @@ impl PixelSampler {
         Self { kind, ..self }
     }
 
+    /// 64 random bits for the current dimension, which is then used up.
+    #[inline]
+    fn next_bits(&mut self) -> u64 {
+        let h = mix64(
+            self.stream
+                .wrapping_add(self.dimension.wrapping_mul(GOLDEN)),
+        );
+        self.dimension += 1;
+        h
+    }
+
     /// The Sobol point for the pair of dimensions starting at the current one.
     fn sobol_pair(&mut self) -> Vec2 {
-        let h = hash4(self.pixel, self.dimension, 0x50B0_1D1E, self.seed);
+        let h = mix64(self.pattern ^ self.dimension.wrapping_mul(GOLDEN));
         self.dimension += 2;
         let index = permute(self.sample, self.count, h as u32);
         let (x, y) = sobol_2d(index);
@@ -202,8 +231,7 @@ impl PixelSampler {
 
     /// The position inside the pixel, in [0, 1)².
     pub fn pixel_offset(&self) -> Vec2 {
-        let pattern = hash4(self.pixel, 0, u64::MAX, self.seed) as u32;
-        multi_jitter(self.sample, self.count, pattern)
+        multi_jitter(self.sample, self.count, self.pattern as u32)
     }
 
     /// The next uniform number in [0, 1).
@@ -211,30 +239,29 @@ impl PixelSampler {
         if self.kind == SamplerKind::Sobol {
             return self.sobol_pair().x;
         }
-        let u = hash_to_unit(self.pixel, self.sample as u64, self.dimension, self.seed);
-        self.dimension += 1;
-        u
+        unit(self.next_bits() >> 40)
     }
 
+    /// The next two uniform numbers, from one dimension's 64 bits (two
+    /// disjoint 24-bit fields).
     pub fn next_2d(&mut self) -> Vec2 {
         if self.kind == SamplerKind::Sobol {
             return self.sobol_pair();
         }
-        Vec2::new(self.next_1d(), self.next_1d())
+        let h = self.next_bits();
+        Vec2::new(unit(h >> 40), unit(h >> 16))
     }
 
     /// `n` stratified points in [0, 1)², multi-jittered with a fresh
     /// pattern on each call: the n samples of one light at one point.
     pub fn stratified_2d(&mut self, n: u32) -> impl Iterator<Item = Vec2> + use<> {
-        let h = hash4(self.pixel, self.sample as u64, self.dimension, self.seed);
-        self.dimension += 1;
+        let h = self.next_bits();
         let sobol = (n == 1 && self.kind == SamplerKind::Sobol).then(|| self.sobol_pair());
         (0..n).map(move |k| {
             if let Some(p) = sobol {
                 p
             } else if n == 1 {
                 // One point: two independent numbers from the hash's bits.
-                let unit = |bits: u64| (bits & 0xFF_FFFF) as f32 * (1.0 / (1u64 << 24) as f32);
                 Vec2::new(unit(h >> 40), unit(h >> 16))
             } else {
                 multi_jitter(k, n, h as u32)
@@ -348,5 +375,37 @@ mod tests {
         let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64;
         assert!((mean - 0.5).abs() < 4.0 * (1.0f64 / 12.0 / n as f64).sqrt());
         assert!((var - 1.0 / 12.0).abs() < 4.0 * (1.0f64 / 180.0 / n as f64).sqrt());
+    }
+
+    #[test]
+    fn a_samples_dimensions_are_jointly_uniform() {
+        // The numbers drawn one after the other (next_1d, the two halves of
+        // next_2d, next_1d), over 25,600 samples of 256 pixels: each pair of
+        // neighbours fills an 8 × 8 grid evenly. χ² with 63 degrees of
+        // freedom has mean 63 and standard deviation √126 ≈ 11.2; 120 lies
+        // five of them above.
+        let draws: Vec<[f32; 4]> = (0..256u64)
+            .flat_map(|pixel| {
+                (0..100u32).map(move |s| {
+                    let mut sampler = PixelSampler::new(7, pixel, s, 100);
+                    let a = sampler.next_1d();
+                    let b = sampler.next_2d();
+                    [a, b.x, b.y, sampler.next_1d()]
+                })
+            })
+            .collect();
+        for k in 0..3 {
+            let mut cells = [0u32; 64];
+            for d in &draws {
+                let (x, y) = ((d[k] * 8.0) as usize, (d[k + 1] * 8.0) as usize);
+                cells[y * 8 + x] += 1;
+            }
+            let expected = draws.len() as f64 / 64.0;
+            let chi2: f64 = cells
+                .iter()
+                .map(|&c| (c as f64 - expected).powi(2) / expected)
+                .sum();
+            assert!(chi2 < 120.0, "dimensions {k}, {}: χ² = {chi2}", k + 1);
+        }
     }
 }
