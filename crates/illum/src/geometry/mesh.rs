@@ -27,6 +27,7 @@ impl Mesh {
     }
 
     /// The three corner positions of triangle `i`.
+    #[inline]
     pub fn triangle(&self, i: usize) -> [Vec3; 3] {
         let [a, b, c] = self.indices[i];
         [
@@ -37,6 +38,7 @@ impl Mesh {
     }
 
     /// The unit geometric normal of triangle `i`, (p1 − p0) × (p2 − p0).
+    #[inline]
     pub fn face_normal(&self, i: usize) -> Vec3 {
         let [p0, p1, p2] = self.triangle(i);
         (p1 - p0).cross(p2 - p0).normalize_or_zero()

@@ -16,6 +16,7 @@ pub const fn gamma(n: i32) -> f32 {
 /// n by d = |n| · p_error, the distance at which the error box no longer
 /// reaches the surface's plane, then rounded one more ulp away (Pharr, Jakob
 /// and Humphreys, "Physically Based Rendering", 3rd ed., §3.9).
+#[inline]
 pub fn offset_ray_origin(p: Vec3, p_error: Vec3, n: Vec3) -> Vec3 {
     let d = n.abs().dot(p_error);
     let offset = d * n;

@@ -16,16 +16,17 @@ use glam::Vec3;
 use super::{Ray, gamma};
 
 /// Per-ray constants of the watertight test: the axis permutation
-/// (kx, ky, kz) and the shear (Sx, Sy, Sz), as the three rows that map a
-/// point p relative to the origin to its sheared coordinates: x' = p·X =
-/// p_kx − Sx p_kz, y' = p·Y = p_ky − Sy p_kz, z' = p·Z = Sz p_kz. The rows
-/// hold only 1, −S and 0, so the dot products round exactly as the
-/// permuted formulas do (the zero terms add exact zeros), without indexing
-/// by a run-time axis.
+/// (kx, ky, kz) and the shear (Sx, Sy, Sz) that map a point p relative to
+/// the origin to its sheared coordinates x' = p_kx − Sx p_kz,
+/// y' = p_ky − Sy p_kz, z' = Sz p_kz.
 #[derive(Clone, Copy, Debug)]
 pub struct RayPrecomp {
     pub o: Vec3,
-    rows: [Vec3; 3],
+    /// The permutation (kx, ky, kz).
+    k: [usize; 3],
+    /// −Sx, −Sy and Sz: x' = p_kx + (−Sx) p_kz, y' = p_ky + (−Sy) p_kz,
+    /// z' = Sz p_kz.
+    shear: [f32; 3],
 }
 
 impl RayPrecomp {
@@ -45,20 +46,21 @@ impl RayPrecomp {
             std::mem::swap(&mut kx, &mut ky);
         }
         let dz = ray.d[kz];
-        let unit = |k: usize, v: f32| {
-            let mut r = Vec3::ZERO;
-            r[k] = v;
-            r
-        };
-        let row = |k: usize| {
-            let mut r = unit(k, 1.0);
-            r[kz] = -(ray.d[k] / dz);
-            r
-        };
         Self {
             o: ray.o,
-            rows: [row(kx), row(ky), unit(kz, 1.0 / dz)],
+            k: [kx, ky, kz],
+            shear: [-(ray.d[kx] / dz), -(ray.d[ky] / dz), 1.0 / dz],
         }
+    }
+
+    /// The sheared coordinates (x', y', z') of p − o.
+    #[inline(always)]
+    fn shear(&self, p: &Vec3) -> (f32, f32, f32) {
+        let [kx, ky, kz] = self.k;
+        let [sx, sy, sz] = self.shear;
+        let (p, o): (&[f32; 3], &[f32; 3]) = (p.as_ref(), self.o.as_ref());
+        let z = p[kz] - o[kz];
+        (p[kx] - o[kx] + sx * z, p[ky] - o[ky] + sy * z, sz * z)
     }
 }
 
@@ -86,15 +88,12 @@ fn owns_edge(ax: f32, ay: f32, bx: f32, by: f32, positive: bool) -> bool {
 
 /// Intersects the ray with triangle (p0, p1, p2); hits with 0 < t < t_max.
 /// Both faces are hit (no culling).
-#[inline]
+#[inline(always)]
 pub fn intersect_triangle(r: &RayPrecomp, p: &[Vec3; 3], t_max: f32) -> Option<TriangleHit> {
-    let [rx, ry, rz] = r.rows;
-    let a = p[0] - r.o;
-    let b = p[1] - r.o;
-    let c = p[2] - r.o;
-    let (ax, ay) = (a.dot(rx), a.dot(ry));
-    let (bx, by) = (b.dot(rx), b.dot(ry));
-    let (cx, cy) = (c.dot(rx), c.dot(ry));
+    assert!(r.k.iter().all(|&k| k < 3)); // (once, for the indexing below)
+    let (ax, ay, az) = r.shear(&p[0]);
+    let (bx, by, bz) = r.shear(&p[1]);
+    let (cx, cy, cz) = r.shear(&p[2]);
     let mut u = cx * by - cy * bx;
     let mut v = ax * cy - ay * cx;
     let mut w = bx * ay - by * ax;
@@ -122,7 +121,6 @@ pub fn intersect_triangle(r: &RayPrecomp, p: &[Vec3; 3], t_max: f32) -> Option<T
             return None;
         }
     }
-    let (az, bz, cz) = (a.dot(rz), b.dot(rz), c.dot(rz));
     let t_scaled = u * az + v * bz + w * cz;
     if det < 0.0 {
         if t_scaled >= 0.0 || t_scaled <= t_max * det {

@@ -43,7 +43,7 @@ impl Primitive {
     }
 
     /// The hit with 0 < t < t_max, if any.
-    #[inline]
+    #[inline(always)]
     pub fn intersect(&self, ray: &Ray, pre: &RayPrecomp, t_max: f32) -> Option<Hit> {
         let (t, b) = match &self.shape {
             Shape::Triangle(p) => {

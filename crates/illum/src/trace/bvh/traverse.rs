@@ -39,10 +39,10 @@ impl RayBox {
         }
     }
 
-    /// Entry distances of the ray into the child boxes (0 inside), +∞
-    /// where it misses a box or enters it beyond t_max.
+    /// Entry distances of the ray into the child boxes (0 inside), and the
+    /// children hit before t_max as bits.
     #[inline(always)]
-    fn hits(&self, n: &Node, t_max: f32) -> [f32; WIDTH] {
+    fn hits(&self, n: &Node, t_max: f32) -> ([f32; WIDTH], u32) {
         let mut t0 = [0.0f32; WIDTH];
         let mut t1 = [t_max; WIDTH];
         for axis in 0..3 {
@@ -56,13 +56,39 @@ impl RayBox {
                 t1[i] = if b < t1[i] { b } else { t1[i] };
             }
         }
-        let mut out = [f32::INFINITY; WIDTH];
-        for i in 0..WIDTH {
-            if t0[i] <= t1[i] {
-                out[i] = t0[i];
-            }
+        let hit = (0..WIDTH).fold(0u32, |m, i| m | ((t0[i] <= t1[i]) as u32) << i);
+        (t0, hit)
+    }
+
+    /// [`RayBox::hits`] in AVX registers, the same operations in the same
+    /// order: max(a, t0) and min(b, t1) return their second operand when the
+    /// first is NaN, as the comparisons above do.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn hits_avx2(&self, n: &Node, t_max: f32) -> ([f32; WIDTH], u32) {
+        use std::arch::x86_64::*;
+        let mut t0 = _mm256_setzero_ps();
+        let mut t1 = _mm256_set1_ps(t_max);
+        let robust = _mm256_set1_ps(ROBUST_FAR);
+        let load = |row: &[f32; WIDTH]| {
+            // SAFETY: a row holds eight f32 values.
+            unsafe { _mm256_loadu_ps(row.as_ptr()) }
+        };
+        for axis in 0..3 {
+            let near = load(&n.bounds[self.near[axis]]);
+            let far = load(&n.bounds[(self.near[axis] + 3) % 6]);
+            let (o, inv) = (_mm256_set1_ps(self.o[axis]), _mm256_set1_ps(self.inv[axis]));
+            let a = _mm256_mul_ps(_mm256_sub_ps(near, o), inv);
+            let b = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(far, o), inv), robust);
+            t0 = _mm256_max_ps(a, t0);
+            t1 = _mm256_min_ps(b, t1);
         }
-        out
+        let hit = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_LE_OQ>(t0, t1)) as u32;
+        let mut t = [0.0; WIDTH];
+        // SAFETY: t holds eight f32 values.
+        unsafe { _mm256_storeu_ps(t.as_mut_ptr(), t0) };
+        (t, hit)
     }
 }
 
@@ -83,10 +109,16 @@ struct Stack<T: Copy> {
 }
 
 impl<T: Copy> Stack<T> {
+    /// Built in place (an initialized array moved into the struct would be
+    /// copied, kilobytes per ray).
+    #[inline(always)]
     fn new(first: T) -> Self {
-        let mut items = [const { MaybeUninit::uninit() }; STACK];
-        items[0].write(first);
-        Self { items, len: 1 }
+        let mut stack = Self {
+            items: [const { MaybeUninit::uninit() }; STACK],
+            len: 0,
+        };
+        stack.push(first);
+        stack
     }
 
     #[inline(always)]
@@ -131,6 +163,47 @@ impl<T: Copy> Stack<T> {
 impl Bvh {
     /// The closest hit with 0 < t < t_max.
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor has AVX2, checked above.
+            return unsafe { self.intersect_wide(ray, t_max) };
+        }
+        self.intersect_in(ray, t_max, RayBox::hits)
+    }
+
+    /// Whether anything lies on the ray with 0 < t < t_max (shadow rays).
+    pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor has AVX2, checked above.
+            return unsafe { self.occluded_wide(ray, t_max) };
+        }
+        self.occluded_in(ray, t_max, RayBox::hits)
+    }
+
+    /// [`Bvh::intersect`] compiled for AVX2: the eight boxes of a node in
+    /// one register (the same bits: no fused or approximate instructions).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn intersect_wide(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
+        self.intersect_in(ray, t_max, |rb, n, t| rb.hits_avx2(n, t))
+    }
+
+    /// [`Bvh::occluded`] compiled for AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn occluded_wide(&self, ray: &Ray, t_max: f32) -> bool {
+        self.occluded_in(ray, t_max, |rb, n, t| rb.hits_avx2(n, t))
+    }
+
+    /// The closest-hit traversal with `hits` as the node test.
+    #[inline(always)]
+    fn intersect_in(
+        &self,
+        ray: &Ray,
+        t_max: f32,
+        hits: impl Fn(&RayBox, &Node, f32) -> ([f32; WIDTH], u32),
+    ) -> Option<Hit> {
         if self.nodes.is_empty() {
             return None;
         }
@@ -154,24 +227,30 @@ impl Bvh {
                 continue;
             }
             let node = &self.nodes[index];
-            let t = rb.hits(node, t_max);
+            let (t, mut hit) = hits(&rb, node, t_max);
             // Keep the hit children sorted far to near, so the nearest pops first.
             let base = stack.len;
-            for (i, &ti) in t.iter().enumerate() {
-                if ti < f32::INFINITY {
-                    let entry = Entry {
-                        target: node.child[i] << 4 | node.count[i],
-                        t: ti,
-                    };
-                    stack.insert_by(base, entry, |below, new| below.t >= new.t);
-                }
+            while hit != 0 {
+                let i = hit.trailing_zeros() as usize;
+                hit &= hit - 1;
+                let entry = Entry {
+                    target: node.child[i] << 4 | node.count[i],
+                    t: t[i],
+                };
+                stack.insert_by(base, entry, |below, new| below.t >= new.t);
             }
         }
         closest
     }
 
-    /// Whether anything lies on the ray with 0 < t < t_max (shadow rays).
-    pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+    /// The any-hit traversal with `hits` as the node test.
+    #[inline(always)]
+    fn occluded_in(
+        &self,
+        ray: &Ray,
+        t_max: f32,
+        hits: impl Fn(&RayBox, &Node, f32) -> ([f32; WIDTH], u32),
+    ) -> bool {
         if self.nodes.is_empty() {
             return false;
         }
@@ -180,11 +259,10 @@ impl Bvh {
         let mut stack = Stack::new(0u32);
         while let Some(index) = stack.pop() {
             let node = &self.nodes[index as usize];
-            let t = rb.hits(node, t_max);
-            for (i, &ti) in t.iter().enumerate() {
-                if ti == f32::INFINITY {
-                    continue;
-                }
+            let (_, mut hit) = hits(&rb, node, t_max);
+            while hit != 0 {
+                let i = hit.trailing_zeros() as usize;
+                hit &= hit - 1;
                 let count = node.count[i] as usize;
                 if count == 0 {
                     stack.push(node.child[i]);
@@ -200,5 +278,59 @@ impl Bvh {
             }
         }
         false
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_support::Rng;
+    use crate::trace::bvh::{Primitive, Shape};
+    use glam::Vec3;
+
+    #[test]
+    fn the_avx2_and_baseline_traversals_give_the_same_hits() {
+        #[cfg(target_arch = "x86_64")]
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            return; // nothing to compare with
+        }
+        let mut rng = Rng::new(5);
+        let prims: Vec<Primitive> = (0..2000)
+            .map(|i| {
+                let c = rng.vec3(-1.0, 1.0);
+                let p = [0; 3].map(|_| c + rng.vec3(-0.1, 0.1));
+                Primitive {
+                    shape: Shape::Triangle(p),
+                    geometry: 0,
+                    index: i,
+                }
+            })
+            .collect();
+        let bvh = Bvh::build(prims);
+        let (mut hits, mut blocked) = (0, 0);
+        for k in 0..20_000 {
+            // Every fifth ray axis-aligned: zero direction components, infinite
+            // reciprocals and NaN slab distances.
+            let mut d = rng.unit_vector();
+            if k % 5 == 0 {
+                d = Vec3::AXES[k / 5 % 3] * d.x.signum();
+            }
+            let ray = Ray::new(rng.vec3(-1.5, 1.5), d);
+            let t_max = rng.range(0.1, 4.0);
+            let base = bvh.intersect_in(&ray, t_max, RayBox::hits);
+            let wide = bvh.intersect(&ray, t_max);
+            assert_eq!(
+                base.map(|h| (h.t.to_bits(), h.index)),
+                wide.map(|h| (h.t.to_bits(), h.index))
+            );
+            let occluded = bvh.occluded_in(&ray, t_max, RayBox::hits);
+            assert_eq!(occluded, bvh.occluded(&ray, t_max));
+            hits += base.is_some() as u32;
+            blocked += occluded as u32;
+        }
+        assert!(
+            hits > 2000 && blocked > 2000,
+            "{hits} hits, {blocked} blocked"
+        );
     }
 }
