@@ -269,11 +269,12 @@ impl Bvh {
                     continue;
                 }
                 let start = node.child[i] as usize;
-                if self.primitives[start..start + count]
-                    .iter()
-                    .any(|p| p.intersect(ray, &pre, t_max).is_some())
-                {
-                    return true;
+                // A loop rather than `Iterator::any`, so that the triangle
+                // test is compiled into this function (and for its target).
+                for p in &self.primitives[start..start + count] {
+                    if p.intersect(ray, &pre, t_max).is_some() {
+                        return true;
+                    }
                 }
             }
         }
