@@ -97,7 +97,9 @@ pub fn intersect_triangle(r: &RayPrecomp, p: &[Vec3; 3], t_max: f32) -> Option<T
     let mut u = cx * by - cy * bx;
     let mut v = ax * cy - ay * cx;
     let mut w = bx * ay - by * ax;
-    if u == 0.0 || v == 0.0 || w == 0.0 {
+    // The conditions below are combined with `&` and `|` rather than the
+    // short-circuit operators: one hard-to-predict branch per decision.
+    if (u == 0.0) | (v == 0.0) | (w == 0.0) {
         let e = |px: f32, py: f32, qx: f32, qy: f32| {
             (px as f64 * qy as f64 - py as f64 * qx as f64) as f32
         };
@@ -105,14 +107,11 @@ pub fn intersect_triangle(r: &RayPrecomp, p: &[Vec3; 3], t_max: f32) -> Option<T
         v = e(ax, ay, cx, cy);
         w = e(bx, by, ax, ay);
     }
-    if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
+    if ((u < 0.0) | (v < 0.0) | (w < 0.0)) & ((u > 0.0) | (v > 0.0) | (w > 0.0)) {
         return None;
     }
     let det = u + v + w;
-    if det == 0.0 {
-        return None;
-    }
-    if u == 0.0 || v == 0.0 || w == 0.0 {
+    if (u == 0.0) | (v == 0.0) | (w == 0.0) {
         let pos = det > 0.0;
         if (u == 0.0 && !owns_edge(bx, by, cx, cy, pos))
             || (v == 0.0 && !owns_edge(cx, cy, ax, ay, pos))
@@ -121,12 +120,13 @@ pub fn intersect_triangle(r: &RayPrecomp, p: &[Vec3; 3], t_max: f32) -> Option<T
             return None;
         }
     }
+    // 0 < t < t_max, compared as T = t · det against 0 and t_max · det
+    // (false for det = 0).
     let t_scaled = u * az + v * bz + w * cz;
-    if det < 0.0 {
-        if t_scaled >= 0.0 || t_scaled <= t_max * det {
-            return None;
-        }
-    } else if t_scaled <= 0.0 || t_scaled >= t_max * det {
+    let end = t_max * det;
+    let ahead = ((det < 0.0) & (t_scaled < 0.0) & (t_scaled > end))
+        | ((det > 0.0) & (t_scaled > 0.0) & (t_scaled < end));
+    if !ahead {
         return None;
     }
     let inv = 1.0 / det;
