@@ -101,7 +101,9 @@ impl<const N: usize> Corners<N> {
     /// stepped in f32, where [`Corners::at`] computes each exactly).
     #[inline(always)]
     pub fn row(&self, start: &[[f32; 2]; 3], i: usize) -> [F8; N] {
-        let lane = F8::from_fn(|k| (i + k) as f32);
+        // i + k exactly (pixel offsets are far below 2^24), with one
+        // integer conversion for the eight lanes.
+        let lane = F8::splat(i as f32) + F8::from_fn(|k| k as f32);
         let mut f = [F8::splat(0.0); 3];
         for (f, [f0, step]) in f.iter_mut().zip(*start) {
             *f = F8::splat(f0) + lane * F8::splat(step);
