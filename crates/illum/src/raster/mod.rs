@@ -40,7 +40,7 @@ use rayon::prelude::*;
 
 use corners::{CornerCache, Corners};
 pub use mesh::{Polygon, RasterMesh, uv_sphere};
-use packet::{Packets, ShadePoint};
+use packet::{Packets, ShadePoint, SurfaceLanes};
 use setup::{Projection, ScreenTriangle, ScreenVertex};
 
 use crate::film::Film;
@@ -203,60 +203,6 @@ struct Scratch {
     surfaces: CornerCache<6>,
     lanes: SurfaceLanes,
     radiance_lanes: [Vec<f32>; 3],
-}
-
-/// Interpolated positions and normals (x, y, z of p, then of n) of a
-/// tile's samples, one array per coordinate so that eight consecutive
-/// points load as lanes, and their materials.
-#[derive(Default)]
-struct SurfaceLanes {
-    values: [Vec<f32>; 6],
-    tags: Vec<u32>,
-    len: usize,
-}
-
-impl SurfaceLanes {
-    /// Empties the buffers, with room for `capacity` points.
-    fn clear(&mut self, capacity: usize) {
-        let room = capacity + WIDTH;
-        for v in &mut self.values {
-            v.resize(room, 0.0);
-        }
-        self.tags.resize(room, 0);
-        self.len = 0;
-    }
-
-    /// The points `point(k)`, k < count.
-    fn of(count: usize, point: impl Fn(usize) -> ShadePoint) -> Self {
-        let mut lanes = Self::default();
-        lanes.clear(count);
-        for k in 0..count {
-            let q = point(k);
-            for (j, v) in q.p.to_array().into_iter().chain(q.n.to_array()).enumerate() {
-                lanes.values[j][k] = v;
-            }
-            lanes.tags[k] = q.material;
-        }
-        lanes.len = count;
-        lanes
-    }
-
-    /// The arrays of x, y, z of p and of n.
-    fn arrays(&self) -> [&[f32]; 6] {
-        let v = &self.values;
-        [&v[0], &v[1], &v[2], &v[3], &v[4], &v[5]]
-    }
-
-    /// Appends the first `count` lanes of `v` with material `tag`.
-    #[inline(always)]
-    fn push(&mut self, v: [F8; 6], count: usize, tag: u32) {
-        let at = self.len;
-        for (values, v) in self.values.iter_mut().zip(v) {
-            values[at..at + WIDTH].copy_from_slice(&v.0);
-        }
-        self.tags[at..at + count].fill(tag);
-        self.len += count;
-    }
 }
 
 impl<'a> Rasterizer<'a> {

@@ -30,6 +30,61 @@ pub struct ShadePoint {
     pub material: u32,
 }
 
+/// Points to shade as arrays of the x, y, z of their positions, then of
+/// their normals, one array per coordinate so that eight consecutive
+/// points load as lanes (the rasterizer's interpolated tile samples, its
+/// lit vertices or polygons), and their materials.
+#[derive(Default)]
+pub struct SurfaceLanes {
+    values: [Vec<f32>; 6],
+    pub tags: Vec<u32>,
+    pub len: usize,
+}
+
+impl SurfaceLanes {
+    /// Empties the buffers, with room for `capacity` points.
+    pub fn clear(&mut self, capacity: usize) {
+        let room = capacity + WIDTH;
+        for v in &mut self.values {
+            v.resize(room, 0.0);
+        }
+        self.tags.resize(room, 0);
+        self.len = 0;
+    }
+
+    /// The points `point(k)`, k < count.
+    pub fn of(count: usize, point: impl Fn(usize) -> ShadePoint) -> Self {
+        let mut lanes = Self::default();
+        lanes.clear(count);
+        for k in 0..count {
+            let q = point(k);
+            for (j, v) in q.p.to_array().into_iter().chain(q.n.to_array()).enumerate() {
+                lanes.values[j][k] = v;
+            }
+            lanes.tags[k] = q.material;
+        }
+        lanes.len = count;
+        lanes
+    }
+
+    /// The arrays of x, y, z of p and of n.
+    pub fn arrays(&self) -> [&[f32]; 6] {
+        let v = &self.values;
+        [&v[0], &v[1], &v[2], &v[3], &v[4], &v[5]]
+    }
+
+    /// Appends the first `count` lanes of `v` with material `tag`.
+    #[inline(always)]
+    pub fn push(&mut self, v: [F8; 6], count: usize, tag: u32) {
+        let at = self.len;
+        for (values, v) in self.values.iter_mut().zip(v) {
+            values[at..at + WIDTH].copy_from_slice(&v.0);
+        }
+        self.tags[at..at + count].fill(tag);
+        self.len += count;
+    }
+}
+
 /// What the eight-lane model needs of a scene whose lights are all delta
 /// lights.
 pub struct Packets<'a> {
@@ -76,25 +131,14 @@ impl<'a> Packets<'a> {
     /// L_o of points of one supported material into `out`.
     pub fn shade(&self, points: &[ShadePoint], out: &mut [Rgb]) {
         debug_assert!(!points.is_empty() && out.len() == points.len());
-        // As arrays of a multiple of eight, the lanes beyond the points
-        // repeating the last one: x, y, z of p, of n, then r, g, b.
+        // A multiple of eight, the lanes beyond the points repeating the last.
         let len = points.len().next_multiple_of(WIDTH);
-        let mut arrays = vec![0.0; 9 * len];
-        let (inputs, outputs) = arrays.split_at_mut(6 * len);
-        for (i, q) in (0..len).map(|i| (i, &points[i.min(points.len() - 1)])) {
-            for (k, v) in q.p.to_array().into_iter().chain(q.n.to_array()).enumerate() {
-                inputs[k * len + i] = v;
-            }
-        }
-        let a: Vec<&[f32]> = inputs.chunks(len).collect();
-        let mut l = outputs.chunks_mut(len);
-        let (r, g, b) = (l.next().unwrap(), l.next().unwrap(), l.next().unwrap());
-        self.shade_arrays(
-            points[0].material,
-            [a[0], a[1], a[2]],
-            [a[3], a[4], a[5]],
-            [r, g, b],
-        );
+        let lanes = SurfaceLanes::of(len, |i| points[i.min(points.len() - 1)]);
+        let [px, py, pz, nx, ny, nz] = lanes.arrays().map(|a| &a[..len]);
+        let mut l = vec![0.0; 3 * len];
+        let (r, gb) = l.split_at_mut(len);
+        let (g, b) = gb.split_at_mut(len);
+        self.shade_arrays(points[0].material, [px, py, pz], [nx, ny, nz], [r, g, b]);
         for (i, o) in out.iter_mut().enumerate() {
             *o = Rgb::new(r[i], g[i], b[i]);
         }
