@@ -152,6 +152,77 @@ impl Neg for F8 {
     }
 }
 
+/// Eight 32-bit integers (exact fixed-point arithmetic in lanes, and
+/// per-lane conditions: −1 where one holds, 0 elsewhere).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C, align(32))]
+pub struct I8(pub [i32; WIDTH]);
+
+impl I8 {
+    #[inline(always)]
+    pub fn from_fn(f: impl Fn(usize) -> i32) -> Self {
+        let mut r = [0; WIDTH];
+        for (i, v) in r.iter_mut().enumerate() {
+            *v = f(i);
+        }
+        Self(r)
+    }
+
+    #[inline(always)]
+    pub fn splat(v: i32) -> Self {
+        Self([v; WIDTH])
+    }
+
+    #[inline(always)]
+    fn zip(self, o: Self, f: impl Fn(i32, i32) -> i32) -> Self {
+        let mut r = self.0;
+        for (v, b) in r.iter_mut().zip(o.0) {
+            *v = f(*v, b);
+        }
+        Self(r)
+    }
+
+    /// The sums modulo 2^32.
+    #[inline(always)]
+    pub fn wrapping_add(self, o: Self) -> Self {
+        self.zip(o, i32::wrapping_add)
+    }
+
+    #[inline(always)]
+    pub fn or(self, o: Self) -> Self {
+        self.zip(o, |a, b| a | b)
+    }
+
+    #[inline(always)]
+    pub fn and(self, o: Self) -> Self {
+        self.zip(o, |a, b| a & b)
+    }
+
+    /// The condition "≥ 0" per lane.
+    #[inline(always)]
+    pub fn non_negative(self) -> Self {
+        self.zip(self, |a, _| -((a >= 0) as i32))
+    }
+
+    /// The condition "self < o" per lane.
+    #[inline(always)]
+    pub fn less_than(self, o: Self) -> Self {
+        self.zip(o, |a, b| -((a < b) as i32))
+    }
+
+    /// `a` where `mask` holds, else `b`.
+    #[inline(always)]
+    pub fn select(mask: Self, a: Self, b: Self) -> Self {
+        Self::from_fn(|i| (a.0[i] & mask.0[i]) | (b.0[i] & !mask.0[i]))
+    }
+
+    /// Whether every lane is 0 (as a condition: holds nowhere).
+    #[inline(always)]
+    pub fn none(self) -> bool {
+        self.0.iter().fold(0, |a, &v| a | v) == 0
+    }
+}
+
 /// A condition per lane of [`F8`]: all bits set (−1) where it holds, 0
 /// elsewhere (the form vector comparisons produce).
 pub type M8 = [i32; WIDTH];

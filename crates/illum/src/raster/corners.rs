@@ -12,7 +12,7 @@
 
 use super::Interpolation;
 use super::setup::{IDENTITY, SUBPIXEL, SWAPPED, ScreenTriangle};
-use super::tile::NONE;
+use super::tile::{NONE, TriangleId};
 use glam::Vec3;
 
 use crate::lanes::{F8, Lane};
@@ -20,7 +20,7 @@ use crate::lanes::{F8, Lane};
 /// A screen triangle ready to interpolate N values per vertex.
 #[derive(Clone, Copy, Debug)]
 pub struct Corners<const N: usize> {
-    id: u64,
+    id: TriangleId,
     /// E_k(p) = a p_x + b p_y + c, as (a, b, c).
     edges: [[i64; 3]; 3],
     q: [f32; 3],
@@ -35,7 +35,7 @@ impl<const N: usize> Corners<N> {
     /// `scene`.
     #[inline]
     pub fn new(
-        id: u64,
+        id: TriangleId,
         t: &ScreenTriangle,
         table: &[[Vec3; 3]],
         interpolation: Interpolation,
@@ -146,8 +146,8 @@ impl<const N: usize> Default for CornerCache<N> {
 impl<const N: usize> CornerCache<N> {
     /// The triangle `id`, set up by `make` unless it is in the cache.
     #[inline]
-    pub fn get(&mut self, id: u64, make: impl FnOnce() -> Corners<N>) -> &Corners<N> {
-        let slot = &mut self.slots[((id ^ (id >> 29)) as usize) % SLOTS];
+    pub fn get(&mut self, id: TriangleId, make: impl FnOnce() -> Corners<N>) -> &Corners<N> {
+        let slot = &mut self.slots[id as usize % SLOTS];
         if slot.id != id {
             *slot = make();
         }

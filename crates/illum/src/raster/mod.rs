@@ -42,6 +42,7 @@ use corners::{CornerCache, Corners};
 pub use mesh::{Polygon, RasterMesh, uv_sphere};
 use packet::{Packets, ShadePoint, SurfaceLanes};
 use setup::{Projection, ScreenTriangle, ScreenVertex};
+use tile::TriangleId;
 
 use crate::film::Film;
 use crate::lanes::{F8, WIDTH};
@@ -162,6 +163,9 @@ pub struct Rasterizer<'a> {
 /// Triangles set up in one chunk of the scene, sorted by tile.
 #[derive(Default)]
 struct Bin {
+    /// The id of its first triangle: the bins' triangles are numbered in
+    /// draw order.
+    base: TriangleId,
     triangles: Vec<ScreenTriangle>,
     /// The weights of clipped triangles.
     table: Vec<[Vec3; 3]>,
@@ -171,14 +175,6 @@ struct Bin {
     order: Vec<u32>,
     /// For tile k, `order[start[k]..start[k + 1]]`.
     start: Vec<u32>,
-}
-
-impl Bin {
-    /// The id under which the tiles keep triangle `i` of bin `bin`
-    /// (decoded by [`Rasterizer::screen_triangle`]).
-    fn id(bin: usize, i: u32) -> u64 {
-        (bin as u64) << 32 | i as u64
-    }
 }
 
 /// Triangles per chunk of the setup stage: a few chunks per thread, within
@@ -375,7 +371,7 @@ impl<'a> Rasterizer<'a> {
                         continue;
                     }
                     raster.clear(tw, th);
-                    for (b, bin) in this.bins.iter().enumerate() {
+                    for bin in &this.bins {
                         let order = &bin.order[bin.start[k] as usize..bin.start[k + 1] as usize];
                         for (j, &i) in order.iter().enumerate() {
                             // A tile's triangles lie scattered in memory.
@@ -383,7 +379,7 @@ impl<'a> Rasterizer<'a> {
                                 memory::prefetch(&bin.triangles[ahead as usize]);
                             }
                             let t = &bin.triangles[i as usize];
-                            raster.draw(t, Bin::id(b, i), x0 as i64, y0 as i64);
+                            raster.draw(t, bin.base + i, x0 as i64, y0 as i64);
                         }
                     }
                     let tile = ([x0, y0], [tw, th]);
@@ -625,7 +621,7 @@ impl<'a> Rasterizer<'a> {
     fn corners_cached<'c, const N: usize>(
         &self,
         cache: &'c mut CornerCache<N>,
-        id: u64,
+        id: TriangleId,
         of: impl Fn(usize) -> [f32; N],
     ) -> &'c Corners<N> {
         cache.get(id, || self.corners(id, of))
@@ -702,14 +698,14 @@ impl<'a> Rasterizer<'a> {
 
     /// The bin and the screen triangle of the id a tile keeps.
     #[inline]
-    fn screen_triangle(&self, id: u64) -> (&Bin, &ScreenTriangle) {
-        let bin = &self.bins[(id >> 32) as usize];
-        (bin, &bin.triangles[(id & 0xffff_ffff) as usize])
+    fn screen_triangle(&self, id: TriangleId) -> (&Bin, &ScreenTriangle) {
+        let bin = &self.bins[self.bins.partition_point(|b| b.base <= id) - 1];
+        (bin, &bin.triangles[(id - bin.base) as usize])
     }
 
     /// The colour of the flat-shaded triangle of id `id`: its polygon's.
     #[inline]
-    fn flat(&self, id: u64) -> Rgb {
+    fn flat(&self, id: TriangleId) -> Rgb {
         let t = self.screen_triangle(id).1;
         self.colours[self.mesh.triangle_polygon[t.triangle as usize] as usize]
     }
@@ -720,7 +716,7 @@ impl<'a> Rasterizer<'a> {
         &self,
         raster: &tile::TileRaster,
         ([x0, y0], [tw, th]): ([u32; 2], [u32; 2]),
-        mut f: impl FnMut(i64, i64, u64),
+        mut f: impl FnMut(i64, i64, TriangleId),
     ) {
         let mut s = 0;
         for py in 0..th as i64 {
@@ -742,7 +738,11 @@ impl<'a> Rasterizer<'a> {
     /// The screen triangle of id `id` set up to interpolate the values
     /// `of` each vertex of its scene triangle, tagged with its material.
     #[inline]
-    fn corners<const N: usize>(&self, id: u64, of: impl Fn(usize) -> [f32; N]) -> Corners<N> {
+    fn corners<const N: usize>(
+        &self,
+        id: TriangleId,
+        of: impl Fn(usize) -> [f32; N],
+    ) -> Corners<N> {
         let (bin, t) = self.screen_triangle(id);
         let mesh = &self.mesh;
         let vertices = mesh.triangles[t.triangle as usize].map(|v| of(v as usize));
@@ -828,6 +828,16 @@ impl<'a> Rasterizer<'a> {
                     }
                 }
             });
+        // Number the triangles in draw order.
+        let mut next: u64 = 0;
+        for bin in &mut self.bins {
+            bin.base = next as TriangleId;
+            next += bin.triangles.len() as u64;
+        }
+        assert!(
+            next < tile::NONE as u64,
+            "a frame of at most 2^32 − 2 screen triangles"
+        );
     }
 }
 

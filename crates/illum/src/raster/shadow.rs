@@ -152,7 +152,7 @@ fn render(mesh: &RasterMesh, projection: Projection, fov: f32, size: u32) -> Vie
         );
     }
     for (id, t) in tris.iter().enumerate() {
-        raster.draw(t, id as u64, 0, 0);
+        raster.draw(t, id as super::tile::TriangleId, 0, 0);
     }
     View {
         projection,

@@ -149,7 +149,7 @@ fn the_nearer_triangle_wins_in_either_order() {
         let mut r = TileRaster::new(W, &[(128, 128)]);
         r.clear(W, W);
         for t in order {
-            r.draw(t, t.triangle as u64, 0, 0);
+            r.draw(t, t.triangle, 0, 0);
         }
         // (20, 20) is inside both; (40, 35) only in the far one.
         assert_eq!(r.seen(20 * W as usize + 20), Some(1));

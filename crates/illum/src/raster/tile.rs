@@ -13,6 +13,7 @@
 //! visible ([`super::corners`]).
 
 use super::setup::{SUBPIXEL, ScreenTriangle};
+use crate::lanes::{F8, I8, Lane, WIDTH as LANES};
 
 pub struct TileRaster {
     /// Samples per pixel.
@@ -26,15 +27,18 @@ pub struct TileRaster {
     /// Per sample: 1/w of the nearest triangle (0: none yet).
     depth: Vec<f32>,
     /// Per sample: the id of the nearest triangle ([`NONE`]: none).
-    seen: Vec<u64>,
+    seen: Vec<TriangleId>,
 }
 
+/// The number under which a tile keeps a triangle.
+pub type TriangleId = u32;
+
 /// No triangle.
-pub const NONE: u64 = u64::MAX;
+pub const NONE: TriangleId = TriangleId::MAX;
 
 /// The runs of equal ids along `ids` (a row of samples): each id and the
 /// range it covers, in order.
-pub fn runs(ids: &[u64]) -> impl Iterator<Item = (u64, std::ops::Range<usize>)> + '_ {
+pub fn runs(ids: &[TriangleId]) -> impl Iterator<Item = (TriangleId, std::ops::Range<usize>)> + '_ {
     let mut x = 0;
     std::iter::from_fn(move || {
         let id = *ids.get(x)?;
@@ -82,7 +86,8 @@ impl TileRaster {
     /// (in 1/256 pixel).
     pub fn new(side: u32, offsets: &[(i64, i64)]) -> Self {
         let spp = offsets.len();
-        let n = (side * side) as usize * spp;
+        // Room for a group of eight samples from any sample on.
+        let n = (side * side) as usize * spp + LANES;
         Self {
             spp,
             offsets: offsets.to_vec(),
@@ -114,20 +119,20 @@ impl TileRaster {
     /// The id of the triangle sample `s` of the tile sees (samples of a
     /// pixel are consecutive, pixels row by row), if any.
     #[inline]
-    pub fn seen(&self, s: usize) -> Option<u64> {
+    pub fn seen(&self, s: usize) -> Option<TriangleId> {
         let id = self.seen[s];
         (id != NONE).then_some(id)
     }
 
     /// The ids of the triangles the samples `range` see ([`NONE`]: none).
     #[inline]
-    pub fn ids(&self, range: std::ops::Range<usize>) -> &[u64] {
+    pub fn ids(&self, range: std::ops::Range<usize>) -> &[TriangleId] {
         &self.seen[range]
     }
 
     /// Draws triangle `t` under the id `id` into the tile whose top-left
     /// pixel is (x0, y0).
-    pub fn draw(&mut self, t: &ScreenTriangle, id: u64, x0: i64, y0: i64) {
+    pub fn draw(&mut self, t: &ScreenTriangle, id: TriangleId, x0: i64, y0: i64) {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the processor has AVX2, checked above.
@@ -140,12 +145,12 @@ impl TileRaster {
     /// eight lanes (the same bits: no fused or approximate instructions).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn draw_wide(&mut self, t: &ScreenTriangle, id: u64, x0: i64, y0: i64) {
+    fn draw_wide(&mut self, t: &ScreenTriangle, id: TriangleId, x0: i64, y0: i64) {
         self.draw_in(t, id, x0, y0)
     }
 
     #[inline(always)]
-    fn draw_in(&mut self, t: &ScreenTriangle, id: u64, x0: i64, y0: i64) {
+    fn draw_in(&mut self, t: &ScreenTriangle, id: TriangleId, x0: i64, y0: i64) {
         let (x, y) = (t.x.map(|v| v as i64), t.y.map(|v| v as i64));
         // The pixels with a sample position inside the box, within the tile.
         let [px, py] = self.offset_box.pixels(t);
@@ -175,6 +180,15 @@ impl TileRaster {
         let (d_x, d_y, d_c) = (plane(|e| e.0), plane(|e| e.1), plane(|e| e.2));
         let step = e.map(|(a, ..)| a * SUBPIXEL);
         let width = (px1 - px0 + 1) as usize;
+        if self.spp == 1 && width > 4 {
+            let (ox, oy) = self.offsets[0];
+            let origin = [(x0 + px0) * SUBPIXEL + ox, (y0 + py0) * SUBPIXEL + oy];
+            let size = [width, (py1 - py0 + 1) as usize];
+            let first = py0 as usize * self.width as usize + px0 as usize;
+            if self.draw_lanes(id, &e, origin, size, first, [d_x, d_y, d_c]) {
+                return;
+            }
+        }
         for s in 0..self.spp {
             let (ox, oy) = self.offsets[s];
             for py in py0..=py1 {
@@ -196,13 +210,97 @@ impl TileRaster {
         }
     }
 
+    /// [`TileRaster::draw_in`] for one sample per pixel in the box of
+    /// `size` pixels whose first sample is at `origin` (fixed point) and in
+    /// the buffers at `first`: eight pixels of a row at a time, the inside
+    /// test exact in 32-bit lanes (no division per row), if every biased
+    /// edge value in the box fits in 32 bits; false (nothing drawn) if not.
+    #[inline(always)]
+    fn draw_lanes(
+        &mut self,
+        id: TriangleId,
+        e: &[(i64, i64, i64, i64); 3],
+        [sx0, sy0]: [i64; 2],
+        [width, height]: [usize; 2],
+        first: usize,
+        [d_x, d_y, d_c]: [f64; 3],
+    ) -> bool {
+        let groups = width.div_ceil(LANES);
+        let (span_x, span_y) = (((groups * LANES - 1) as i64), (height - 1) as i64);
+        let mut w0 = [0i64; 3];
+        for (w0, &(a, b, c, bias)) in w0.iter_mut().zip(e) {
+            *w0 = a * sx0 + b * sy0 + c + bias;
+            // E is affine: its extremes over the box (padded to whole
+            // groups) are at the corners.
+            let (dx, dy) = (a * SUBPIXEL * span_x, b * SUBPIXEL * span_y);
+            let low = *w0 + dx.min(0) + dy.min(0);
+            let high = *w0 + dx.max(0) + dy.max(0);
+            if low < i32::MIN as i64 || high > i32::MAX as i64 {
+                return false;
+            }
+        }
+        // Lane k of group g is pixel 8g + k. The 32-bit sums wrap exactly
+        // where i64 ones would (the true values fit, checked above).
+        let step_x = e.map(|(a, ..)| (a * SUBPIXEL) as i32);
+        let lane_x = step_x.map(|s| I8::from_fn(|k| (k as i32).wrapping_mul(s)));
+        let group_x = step_x.map(|s| I8::splat(s.wrapping_mul(LANES as i32)));
+        let lane = I8::from_fn(|k| k as i32);
+        let in_box = |g: usize| lane.less_than(I8::splat((width - g * LANES) as i32));
+        let depth_x = (d_x * SUBPIXEL as f64) as f32;
+        let lane_depth = F8::from_fn(|k| k as f32 * depth_x);
+        let row_len = self.width as usize;
+        let row_x = e.map(|(_, b, ..)| b * SUBPIXEL);
+        for j in 0..height {
+            let sy = sy0 + j as i64 * SUBPIXEL;
+            let mut w = lane_x;
+            for k in 0..3 {
+                let row = (w0[k] + row_x[k] * j as i64) as i32;
+                w[k] = I8::splat(row).wrapping_add(lane_x[k]);
+            }
+            let depth_row = (d_x * sx0 as f64 + d_y * sy as f64 + d_c) as f32;
+            let at = first + j * row_len;
+            for g in 0..groups {
+                // Inside: no edge value negative (sign bit of the or clear).
+                let inside = w[0].or(w[1]).or(w[2]).non_negative().and(in_box(g));
+                for k in 0..3 {
+                    w[k] = w[k].wrapping_add(group_x[k]);
+                }
+                if inside.none() {
+                    continue;
+                }
+                let depth = F8::splat(depth_row + (g * LANES) as f32 * depth_x) + lane_depth;
+                self.blend(at + g * LANES, inside, depth, id);
+            }
+        }
+        true
+    }
+
+    /// The depth test of the eight samples from `slot` where `mask` holds.
+    #[inline(always)]
+    fn blend(&mut self, slot: usize, mask: I8, depth: F8, id: TriangleId) {
+        let stored: &mut [f32; LANES] = (&mut self.depth[slot..slot + LANES]).try_into().unwrap();
+        let seen: &mut [TriangleId; LANES] =
+            (&mut self.seen[slot..slot + LANES]).try_into().unwrap();
+        let old = F8(*stored);
+        let nearer = I8(depth.gt(old)).and(mask);
+        *stored = F8::select(nearer.0, depth, old).0;
+        let ids = I8::select(
+            nearer,
+            I8::splat(id as i32),
+            I8::from_fn(|k| seen[k] as i32),
+        );
+        for (s, v) in seen.iter_mut().zip(ids.0) {
+            *s = v as TriangleId;
+        }
+    }
+
     /// The depth test of the samples `row + i·stride`, i ∈ [first, last],
     /// of depth depth0 + i·step.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn test(
         &mut self,
-        id: u64,
+        id: TriangleId,
         row: usize,
         stride: usize,
         first: usize,
@@ -275,6 +373,81 @@ mod tests {
     use crate::test_support::Rng;
 
     #[test]
+    fn a_triangle_covers_exactly_the_samples_its_edge_functions_hold() {
+        // The definition, sample by sample in i64: inside where every edge
+        // value is positive, or zero on a top or left edge. Small triangles
+        // take the eight-lane path, huge ones (edge values beyond 32 bits
+        // in the tile) the per-row one; both must give this coverage, in
+        // tiles anywhere on the screen.
+        // Half the triangles have their corners on sample positions, so
+        // that samples lie exactly on edges.
+        let mut rng = Rng::new(11);
+        let mut r = TileRaster::new(64, &[(128, 128)]);
+        let mut checked = [0usize; 2];
+        for id in 0..400 {
+            // Edges of about 2, 10, 600 and 4000 pixels.
+            let size = [2.0, 10.0, 600.0, 4000.0][id % 4];
+            let on_samples = id % 8 < 4;
+            let (cx, cy) = (rng.range(0.0, 4000.0), rng.range(0.0, 4000.0));
+            let corner = |rng: &mut Rng| {
+                let v = |c: f32, rng: &mut Rng| {
+                    let p = c + size * rng.range(-1.0, 1.0);
+                    if on_samples {
+                        p.floor() as i32 * SUBPIXEL as i32 + 128
+                    } else {
+                        (p * SUBPIXEL as f32) as i32
+                    }
+                };
+                (v(cx, rng), v(cy, rng))
+            };
+            let mut v = [corner(&mut rng), corner(&mut rng), corner(&mut rng)];
+            let area = |v: &[(i32, i32); 3]| {
+                let d = |i: usize| (v[i].0 as i64 - v[0].0 as i64, v[i].1 as i64 - v[0].1 as i64);
+                d(1).0 * d(2).1 - d(1).1 * d(2).0
+            };
+            if area(&v) < 0 {
+                v.swap(1, 2);
+            }
+            if area(&v) == 0 {
+                continue;
+            }
+            let t = ScreenTriangle {
+                x: v.map(|p| p.0),
+                y: v.map(|p| p.1),
+                inv_w: [1.0; 3],
+                triangle: 0,
+                weights: crate::raster::setup::IDENTITY,
+            };
+            // The tile around the first corner, in pixels.
+            let tile = |c: i32| (c as i64).div_euclid(SUBPIXEL * 64) * 64;
+            let (x0, y0) = (tile(t.x[0]), tile(t.y[0]));
+            r.clear(64, 64);
+            r.draw(&t, id as TriangleId, x0, y0);
+            let e = t.edges();
+            let mut on_edge = false;
+            for py in 0..64 {
+                for px in 0..64 {
+                    let (sx, sy) = ((x0 + px) * SUBPIXEL + 128, (y0 + py) * SUBPIXEL + 128);
+                    let values = e.map(|[a, b, c]| a * sx + b * sy + c);
+                    on_edge |= values.contains(&0);
+                    let inside = e
+                        .iter()
+                        .zip(values)
+                        .all(|(&[a, b, _], v)| v > 0 || (v == 0 && ((a == 0 && b > 0) || a > 0)));
+                    let seen = r.seen((py * 64 + px) as usize).is_some();
+                    assert_eq!(
+                        seen, inside,
+                        "triangle {id}: pixel ({px}, {py}) of tile ({x0}, {y0})"
+                    );
+                }
+            }
+            checked[(size > 100.0) as usize] += on_edge as usize;
+        }
+        // Both paths met samples exactly on edges.
+        assert!(checked[0] > 50 && checked[1] > 50, "{checked:?}");
+    }
+
+    #[test]
     fn the_wide_and_the_baseline_instructions_draw_the_same_bits() {
         // `draw` runs the AVX2 build where the processor has it; it must
         // agree with the baseline build bit for bit, depths and ids, for
@@ -298,8 +471,8 @@ mod tests {
             wide.clear(64, 64);
             baseline.clear(64, 64);
             for (i, t) in tris.iter().enumerate() {
-                wide.draw(t, i as u64, 0, 0);
-                baseline.draw_in(t, i as u64, 0, 0);
+                wide.draw(t, i as TriangleId, 0, 0);
+                baseline.draw_in(t, i as TriangleId, 0, 0);
             }
             let covered = wide.seen.iter().filter(|&&s| s != NONE).count();
             assert!(covered > 1000, "{covered} samples covered");
