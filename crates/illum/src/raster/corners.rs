@@ -120,6 +120,71 @@ impl<const N: usize> Corners<N> {
     }
 }
 
+impl Corners<3> {
+    /// The three values as ratios of affine functions of the position, for
+    /// stepping along rows in the tile raster.
+    #[inline]
+    pub fn planes(&self) -> Planes {
+        let mut planes = [[0.0; 3]; 4];
+        for (j, plane) in planes.iter_mut().enumerate() {
+            for (k, [a, b, c]) in self.edges.iter().enumerate() {
+                // D's "value" at every corner is 1.
+                let v = self.q[k] as f64 * self.values[k].get(j).map_or(1.0, |&v| v as f64);
+                plane[0] += *a as f64 * v;
+                plane[1] += *b as f64 * v;
+                plane[2] += *c as f64 * v;
+            }
+        }
+        Planes(planes)
+    }
+}
+
+/// Three values over a triangle as v_j(p) = P_j(p) / D(p), with the affine
+/// functions P_j(p) = Σ_k E_k(p) q_k v_kj and D(p) = Σ_k E_k(p) q_k of the
+/// fixed-point position (the interpolation of [`Corners::at`], in a form
+/// that steps along a row): the (a, b, c) of P_0, P_1, P_2 and D, each
+/// F(p) = a p_x + b p_y + c.
+#[derive(Clone, Copy, Debug)]
+pub struct Planes([[f64; 3]; 4]);
+
+impl Planes {
+    /// The same values everywhere (a flat-shaded polygon): D = 1, so that
+    /// every sample gets them exactly.
+    pub fn constant(v: [f32; 3]) -> Self {
+        let c = |x: f32| [0.0, 0.0, x as f64];
+        Self([c(v[0]), c(v[1]), c(v[2]), c(1.0)])
+    }
+
+    /// Each function at (sx, sy) and its step from one pixel to the next,
+    /// in f32, for [`Planes::lanes`].
+    #[inline(always)]
+    pub fn row(&self, sx: i64, sy: i64) -> [[f32; 2]; 4] {
+        self.0.map(|[a, b, c]| {
+            [
+                (a * sx as f64 + b * sy as f64 + c) as f32,
+                (a * SUBPIXEL as f64) as f32,
+            ]
+        })
+    }
+
+    /// The values at pixels `i` (i + 0, …, i + 7, as f32) of the row that
+    /// `row` ([`Planes::row`]) begins.
+    #[inline(always)]
+    pub fn lanes(row: &[[f32; 2]; 4], i: F8) -> [F8; 3] {
+        let f = |[v, step]: [f32; 2]| F8::splat(v) + i * F8::splat(step);
+        let inv = F8::splat(1.0) / f(row[3]);
+        [f(row[0]) * inv, f(row[1]) * inv, f(row[2]) * inv]
+    }
+
+    /// The values at the fixed-point sample position (sx, sy).
+    #[inline]
+    pub fn at(&self, sx: i64, sy: i64) -> [f32; 3] {
+        let f = |[a, b, c]: [f64; 3]| a * sx as f64 + b * sy as f64 + c;
+        let d = f(self.0[3]);
+        [0, 1, 2].map(|j| (f(self.0[j]) / d) as f32)
+    }
+}
+
 /// Set-up triangles by id, direct-mapped: a tile's samples come back to the
 /// same few triangles row after row.
 pub struct CornerCache<const N: usize> {

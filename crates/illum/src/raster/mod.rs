@@ -38,14 +38,14 @@ use std::time::Instant;
 use glam::{Vec2, Vec3, Vec4};
 use rayon::prelude::*;
 
-use corners::{CornerCache, Corners};
+use corners::{CornerCache, Corners, Planes};
 pub use mesh::{Polygon, RasterMesh, uv_sphere};
 use packet::{Packets, ShadePoint, SurfaceLanes};
 use setup::{Projection, ScreenTriangle, ScreenVertex};
-use tile::TriangleId;
+use tile::{Paint, TriangleId};
 
 use crate::film::Film;
-use crate::lanes::{F8, WIDTH};
+use crate::lanes::{F8, Lane, WIDTH};
 use crate::render::RenderStats;
 use crate::sampling::{PixelSampler, multi_jitter};
 use crate::scene::{Interaction, Scene};
@@ -195,7 +195,6 @@ const _: () = assert!(LIGHT_CHUNK.is_multiple_of(WIDTH));
 struct Scratch {
     points: Vec<ShadePoint>,
     radiance: Vec<Rgb>,
-    colours: CornerCache<3>,
     surfaces: CornerCache<6>,
     lanes: SurfaceLanes,
     radiance_lanes: [Vec<f32>; 3],
@@ -351,6 +350,9 @@ impl<'a> Rasterizer<'a> {
         let this = &*self;
         let background = format.pixel(this.settings.background);
         let tiles_x = w.div_ceil(TILE);
+        // Flat and Gouraud colours are made as the triangles are drawn;
+        // Phong shading waits for the samples that stay visible.
+        let phong = this.settings.shading == ShadingMode::Phong;
         out.par_chunks_mut((w * TILE) as usize)
             .enumerate()
             .for_each(|(band, rows)| {
@@ -379,7 +381,14 @@ impl<'a> Rasterizer<'a> {
                                 memory::prefetch(&bin.triangles[ahead as usize]);
                             }
                             let t = &bin.triangles[i as usize];
-                            raster.draw(t, bin.base + i, x0 as i64, y0 as i64);
+                            let id = bin.base + i;
+                            let (x0, y0) = (x0 as i64, y0 as i64);
+                            if phong {
+                                raster.draw(t, Paint::Id(id), x0, y0);
+                            } else {
+                                let mut planes = || this.planes(bin, t, id);
+                                raster.draw(t, Paint::Colour(&mut planes), x0, y0);
+                            }
                         }
                     }
                     let tile = ([x0, y0], [tw, th]);
@@ -395,47 +404,87 @@ impl<'a> Rasterizer<'a> {
         raster: &tile::TileRaster,
         scratch: &mut Scratch,
         rows: &mut [F::Pixel],
-        ([x0, y0], [tw, th]): ([u32; 2], [u32; 2]),
+        tile: ([u32; 2], [u32; 2]),
         background: F::Pixel,
         format: &F,
     ) {
-        if self.samples.len() == 1 {
-            let tile = ([x0, y0], [tw, th]);
-            return match self.settings.shading {
-                ShadingMode::Flat => {
-                    self.resolve_flat(raster, rows, ([x0, tw], th), background, format)
-                }
-                _ => self.resolve_rows(raster, scratch, rows, tile, background, format),
-            };
+        match (self.settings.shading, self.samples.len()) {
+            (ShadingMode::Phong, 1) => {
+                self.resolve_rows(raster, scratch, rows, tile, background, format)
+            }
+            (ShadingMode::Phong, _) => self.resolve_samples(raster, scratch, rows, tile, format),
+            _ => self.resolve_colours(raster, rows, tile, format),
         }
-        // The radiance of every covered sample, in sample order.
-        scratch.radiance.clear();
-        let tile = ([x0, y0], [tw, th]);
-        match self.settings.shading {
-            ShadingMode::Flat => self.each_seen(raster, tile, |_, _, id| {
-                scratch.radiance.push(self.flat(id));
-            }),
-            ShadingMode::Gouraud => self.each_seen(raster, tile, |sx, sy, id| {
-                let corners = self.corners_cached(&mut scratch.colours, id, |v| self.colour_of(v));
-                let [r, g, b] = corners.at(sx, sy);
-                scratch.radiance.push(Rgb::new(r, g, b));
-            }),
-            ShadingMode::Phong => {
-                scratch.points.clear();
-                self.each_seen(raster, tile, |sx, sy, id| {
-                    let corners =
-                        self.corners_cached(&mut scratch.surfaces, id, |v| self.surface_of(v));
-                    let [px, py, pz, nx, ny, nz] = corners.at(sx, sy);
-                    scratch.points.push(ShadePoint {
-                        p: Vec3::new(px, py, pz),
-                        n: Vec3::new(nx, ny, nz),
-                        material: corners.tag,
-                    });
-                });
-                scratch.radiance.resize(scratch.points.len(), Rgb::BLACK);
-                self.shade_points(&scratch.points, &mut scratch.radiance);
+    }
+
+    /// [`Rasterizer::resolve`] for flat and Gouraud shading, whose samples
+    /// hold their colour: eight pixels at a time with one sample per
+    /// pixel, else each pixel the mean of its samples.
+    fn resolve_colours<F: PixelFormat>(
+        &self,
+        raster: &tile::TileRaster,
+        rows: &mut [F::Pixel],
+        ([x0, _], [tw, th]): ([u32; 2], [u32; 2]),
+        format: &F,
+    ) {
+        let w = self.projection.width as usize;
+        let spp = self.samples.len();
+        let b = self.settings.background;
+        let tw = tw as usize;
+        for py in 0..th as usize {
+            let row = &mut rows[py * w + x0 as usize..][..tw];
+            let first = py * tw * spp;
+            if spp == 1 {
+                // Eight samples from any sample on are in the buffers.
+                let (depth, colour) = raster.colours(first..first + tw + WIDTH);
+                for (i, out) in row.chunks_mut(WIDTH).enumerate() {
+                    let at = i * WIDTH;
+                    let seen = F8::load(&depth[at..]).gt(F8::splat(0.0));
+                    let lane = |k: usize, b: f32| {
+                        F8::select(seen, F8::load(&colour[k][at..]), F8::splat(b))
+                    };
+                    format.pixels(&[lane(0, b.r), lane(1, b.g), lane(2, b.b)], out);
+                }
+                continue;
+            }
+            let (depth, colour) = raster.colours(first..first + tw * spp);
+            for (px, pixel) in row.iter_mut().enumerate() {
+                let mut sum = Rgb::BLACK;
+                for s in px * spp..(px + 1) * spp {
+                    sum += if depth[s] > 0.0 {
+                        Rgb::new(colour[0][s], colour[1][s], colour[2][s])
+                    } else {
+                        b
+                    };
+                }
+                *pixel = format.pixel(sum / spp as f32);
             }
         }
+    }
+
+    /// [`Rasterizer::resolve`] for Phong shading with several samples per
+    /// pixel: every covered sample's point shaded, each pixel the mean.
+    fn resolve_samples<F: PixelFormat>(
+        &self,
+        raster: &tile::TileRaster,
+        scratch: &mut Scratch,
+        rows: &mut [F::Pixel],
+        ([x0, y0], [tw, th]): ([u32; 2], [u32; 2]),
+        format: &F,
+    ) {
+        scratch.points.clear();
+        self.each_seen(raster, ([x0, y0], [tw, th]), |sx, sy, id| {
+            let corners = self.corners_cached(&mut scratch.surfaces, id, |v| self.surface_of(v));
+            let [px, py, pz, nx, ny, nz] = corners.at(sx, sy);
+            scratch.points.push(ShadePoint {
+                p: Vec3::new(px, py, pz),
+                n: Vec3::new(nx, ny, nz),
+                material: corners.tag,
+            });
+        });
+        scratch.radiance.clear();
+        scratch.radiance.resize(scratch.points.len(), Rgb::BLACK);
+        self.shade_points(&scratch.points, &mut scratch.radiance);
         let mut shown = scratch.radiance.iter();
         let w = self.projection.width;
         let spp = self.samples.len();
@@ -456,35 +505,9 @@ impl<'a> Rasterizer<'a> {
         }
     }
 
-    /// [`Rasterizer::resolve`] for flat shading with one sample per pixel:
-    /// a pixel shows its triangle's polygon colour, converted once for a
-    /// run of pixels that see the same triangle.
-    fn resolve_flat<F: PixelFormat>(
-        &self,
-        raster: &tile::TileRaster,
-        rows: &mut [F::Pixel],
-        ([x0, tw], th): ([u32; 2], u32),
-        background: F::Pixel,
-        format: &F,
-    ) {
-        let w = self.projection.width;
-        for py in 0..th {
-            let row = &mut rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize];
-            let ids = raster.ids((py * tw) as usize..((py + 1) * tw) as usize);
-            for (id, pixels) in tile::runs(ids) {
-                if id == tile::NONE {
-                    memory::fill(&mut row[pixels], background);
-                } else {
-                    row[pixels].fill(format.pixel(self.flat(id)));
-                }
-            }
-        }
-    }
-
-    /// [`Rasterizer::resolve`] for Gouraud and Phong shading with one
-    /// sample per pixel: each run of pixels of a row that sees one triangle
-    /// is interpolated eight pixels at a time; Phong's points are then
-    /// shaded eight at a time.
+    /// [`Rasterizer::resolve`] for Phong shading with one sample per
+    /// pixel: each run of pixels of a row that sees one triangle is
+    /// interpolated eight pixels at a time, then shaded eight at a time.
     fn resolve_rows<F: PixelFormat>(
         &self,
         raster: &tile::TileRaster,
@@ -496,7 +519,6 @@ impl<'a> Rasterizer<'a> {
     ) {
         let w = self.projection.width;
         let (ox, oy) = self.samples[0];
-        let phong = self.settings.shading == ShadingMode::Phong;
         scratch.lanes.clear((tw * th) as usize);
         for py in 0..th {
             let row = &mut rows[(py * w + x0) as usize..(py * w + x0 + tw) as usize];
@@ -508,25 +530,14 @@ impl<'a> Rasterizer<'a> {
                     continue;
                 }
                 let sx = (x0 as usize + pixels.start) as i64 * setup::SUBPIXEL + ox;
-                if phong {
-                    let c = self.corners_cached(&mut scratch.surfaces, id, |v| self.surface_of(v));
-                    let start = c.row_start(sx, sy);
-                    let run = pixels.len();
-                    for i in (0..run).step_by(WIDTH) {
-                        let count = WIDTH.min(run - i);
-                        scratch.lanes.push(c.row(&start, i), count, c.tag);
-                    }
-                } else {
-                    let c = self.corners_cached(&mut scratch.colours, id, |v| self.colour_of(v));
-                    let start = c.row_start(sx, sy);
-                    for (i, out) in row[pixels].chunks_mut(WIDTH).enumerate() {
-                        format.pixels(&c.row(&start, i * WIDTH), out);
-                    }
+                let c = self.corners_cached(&mut scratch.surfaces, id, |v| self.surface_of(v));
+                let start = c.row_start(sx, sy);
+                let run = pixels.len();
+                for i in (0..run).step_by(WIDTH) {
+                    let count = WIDTH.min(run - i);
+                    scratch.lanes.push(c.row(&start, i), count, c.tag);
                 }
             }
-        }
-        if !phong {
-            return;
         }
         let lanes = &scratch.lanes;
         for c in &mut scratch.radiance_lanes {
@@ -703,11 +714,16 @@ impl<'a> Rasterizer<'a> {
         (bin, &bin.triangles[(id - bin.base) as usize])
     }
 
-    /// The colour of the flat-shaded triangle of id `id`: its polygon's.
-    #[inline]
-    fn flat(&self, id: TriangleId) -> Rgb {
-        let t = self.screen_triangle(id).1;
-        self.colours[self.mesh.triangle_polygon[t.triangle as usize] as usize]
+    /// The colours of screen triangle `t` (of `bin`, under `id`) as flat
+    /// (its polygon's colour) or Gouraud shading (its vertex colours,
+    /// interpolated) paints them.
+    fn planes(&self, bin: &Bin, t: &ScreenTriangle, id: TriangleId) -> Planes {
+        if self.settings.shading == ShadingMode::Flat {
+            let polygon = self.mesh.triangle_polygon[t.triangle as usize];
+            Planes::constant(self.colours[polygon as usize].to_array())
+        } else {
+            self.corners_of(bin, t, id, |v| self.colour_of(v)).planes()
+        }
     }
 
     /// Calls `f` with the fixed-point position and the triangle id of every
@@ -744,6 +760,18 @@ impl<'a> Rasterizer<'a> {
         of: impl Fn(usize) -> [f32; N],
     ) -> Corners<N> {
         let (bin, t) = self.screen_triangle(id);
+        self.corners_of(bin, t, id, of)
+    }
+
+    /// [`Rasterizer::corners`] of screen triangle `t` of `bin`.
+    #[inline]
+    fn corners_of<const N: usize>(
+        &self,
+        bin: &Bin,
+        t: &ScreenTriangle,
+        id: TriangleId,
+        of: impl Fn(usize) -> [f32; N],
+    ) -> Corners<N> {
         let mesh = &self.mesh;
         let vertices = mesh.triangles[t.triangle as usize].map(|v| of(v as usize));
         let polygon = mesh.triangle_polygon[t.triangle as usize];

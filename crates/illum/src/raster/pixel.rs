@@ -83,9 +83,15 @@ impl PixelFormat for Rgba8 {
         for (i, p) in packed.iter_mut().enumerate() {
             *p = self.pixel(Rgb::new(l[0].0[i], l[1].0[i], l[2].0[i]));
         }
-        // Element by element: a copy of a variable length becomes a call.
-        for (o, p) in out.iter_mut().zip(packed) {
-            *o = p;
+        // A copy of a variable length becomes a call: eight pixels as one
+        // fixed-size copy, fewer element by element.
+        match <&mut [[u8; 4]; WIDTH]>::try_from(&mut *out) {
+            Ok(all) => *all = packed,
+            Err(_) => {
+                for (o, p) in out.iter_mut().zip(packed) {
+                    *o = p;
+                }
+            }
         }
     }
 }

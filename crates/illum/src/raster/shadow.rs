@@ -15,7 +15,7 @@ use glam::{Vec3, Vec4};
 
 use super::mesh::RasterMesh;
 use super::setup::{self, Projection, SUBPIXEL};
-use super::tile::TileRaster;
+use super::tile::{Paint, TileRaster, TriangleId};
 use crate::light::Source;
 use crate::scene::Camera;
 
@@ -152,7 +152,7 @@ fn render(mesh: &RasterMesh, projection: Projection, fov: f32, size: u32) -> Vie
         );
     }
     for (id, t) in tris.iter().enumerate() {
-        raster.draw(t, id as super::tile::TriangleId, 0, 0);
+        raster.draw(t, Paint::Id(id as TriangleId), 0, 0);
     }
     View {
         projection,

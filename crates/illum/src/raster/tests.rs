@@ -5,7 +5,7 @@
 use glam::{Vec2, Vec3, Vec4};
 
 use super::setup::{Projection, ScreenTriangle, setup};
-use super::tile::TileRaster;
+use super::tile::{Paint, TileRaster};
 use super::*;
 use crate::test_support::scene;
 
@@ -46,7 +46,7 @@ fn coverage(tris: &[ScreenTriangle]) -> Vec<u32> {
     for t in tris {
         let mut r = TileRaster::new(W, &[(128, 128)]);
         r.clear(W, W);
-        r.draw(t, 0, 0, 0);
+        r.draw(t, Paint::Id(0), 0, 0);
         for (i, c) in count.iter_mut().enumerate() {
             *c += r.seen(i).is_some() as u32;
         }
@@ -149,7 +149,7 @@ fn the_nearer_triangle_wins_in_either_order() {
         let mut r = TileRaster::new(W, &[(128, 128)]);
         r.clear(W, W);
         for t in order {
-            r.draw(t, t.triangle, 0, 0);
+            r.draw(t, Paint::Id(t.triangle), 0, 0);
         }
         // (20, 20) is inside both; (40, 35) only in the far one.
         assert_eq!(r.seen(20 * W as usize + 20), Some(1));
@@ -202,7 +202,7 @@ fn perspective_correct_interpolation_finds_the_point_the_camera_ray_hits() {
     let error = |interpolation| {
         let mut r = TileRaster::new(W, &[(128, 128)]);
         r.clear(W, W);
-        r.draw(&tris[0], 0, 0, 0);
+        r.draw(&tris[0], Paint::Id(0), 0, 0);
         assert!(r.seen(pixel.1 * W as usize + pixel.0).is_some(), "covered");
         (point_of(&tris[0], &table, pixel, interpolation, p) - want).length()
     };

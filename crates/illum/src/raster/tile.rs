@@ -12,6 +12,7 @@
 //! Attributes are interpolated afterwards, only at the samples that stay
 //! visible ([`super::corners`]).
 
+use super::corners::Planes;
 use super::setup::{SUBPIXEL, ScreenTriangle};
 use crate::lanes::{F8, I8, Lane, WIDTH as LANES};
 
@@ -28,6 +29,9 @@ pub struct TileRaster {
     depth: Vec<f32>,
     /// Per sample: the id of the nearest triangle ([`NONE`]: none).
     seen: Vec<TriangleId>,
+    /// Per sample: the red, green and blue of the nearest triangle drawn
+    /// with [`Paint::Colour`] (where the depth is not 0).
+    colour: [Vec<f32>; 3],
 }
 
 /// The number under which a tile keeps a triangle.
@@ -96,6 +100,7 @@ impl TileRaster {
             height: side,
             depth: vec![0.0; n],
             seen: vec![NONE; n],
+            colour: [0; 3].map(|_| vec![0.0; n]),
         }
     }
 
@@ -124,33 +129,41 @@ impl TileRaster {
         (id != NONE).then_some(id)
     }
 
+    /// The depths (0: nothing drawn) and the colours of the samples
+    /// `range`.
+    #[inline]
+    pub fn colours(&self, range: std::ops::Range<usize>) -> (&[f32], [&[f32]; 3]) {
+        let c = |k: usize| &self.colour[k][range.clone()];
+        (&self.depth[range.clone()], [c(0), c(1), c(2)])
+    }
+
     /// The ids of the triangles the samples `range` see ([`NONE`]: none).
     #[inline]
     pub fn ids(&self, range: std::ops::Range<usize>) -> &[TriangleId] {
         &self.seen[range]
     }
 
-    /// Draws triangle `t` under the id `id` into the tile whose top-left
-    /// pixel is (x0, y0).
-    pub fn draw(&mut self, t: &ScreenTriangle, id: TriangleId, x0: i64, y0: i64) {
+    /// Draws triangle `t` into the tile whose top-left pixel is (x0, y0):
+    /// the samples it wins keep its depth and what `paint` says.
+    pub fn draw(&mut self, t: &ScreenTriangle, paint: Paint, x0: i64, y0: i64) {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the processor has AVX2, checked above.
-            return unsafe { self.draw_wide(t, id, x0, y0) };
+            return unsafe { self.draw_wide(t, paint, x0, y0) };
         }
-        self.draw_in(t, id, x0, y0)
+        self.draw_in(t, paint, x0, y0)
     }
 
     /// [`TileRaster::draw`] compiled for AVX2: the depth test of a row in
     /// eight lanes (the same bits: no fused or approximate instructions).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn draw_wide(&mut self, t: &ScreenTriangle, id: TriangleId, x0: i64, y0: i64) {
-        self.draw_in(t, id, x0, y0)
+    fn draw_wide(&mut self, t: &ScreenTriangle, paint: Paint, x0: i64, y0: i64) {
+        self.draw_in(t, paint, x0, y0)
     }
 
     #[inline(always)]
-    fn draw_in(&mut self, t: &ScreenTriangle, id: TriangleId, x0: i64, y0: i64) {
+    fn draw_in(&mut self, t: &ScreenTriangle, paint: Paint, x0: i64, y0: i64) {
         let (x, y) = (t.x.map(|v| v as i64), t.y.map(|v| v as i64));
         // The pixels with a sample position inside the box, within the tile.
         let [px, py] = self.offset_box.pixels(t);
@@ -180,12 +193,16 @@ impl TileRaster {
         let (d_x, d_y, d_c) = (plane(|e| e.0), plane(|e| e.1), plane(|e| e.2));
         let step = e.map(|(a, ..)| a * SUBPIXEL);
         let width = (px1 - px0 + 1) as usize;
+        let mut brush = Brush {
+            paint,
+            planes: None,
+        };
         if self.spp == 1 && width > 4 {
             let (ox, oy) = self.offsets[0];
             let origin = [(x0 + px0) * SUBPIXEL + ox, (y0 + py0) * SUBPIXEL + oy];
             let size = [width, (py1 - py0 + 1) as usize];
             let first = py0 as usize * self.width as usize + px0 as usize;
-            if self.draw_lanes(id, &e, origin, size, first, [d_x, d_y, d_c]) {
+            if self.draw_lanes(&mut brush, &e, origin, size, first, [d_x, d_y, d_c]) {
                 return;
             }
         }
@@ -200,11 +217,25 @@ impl TileRaster {
                 };
                 let row = (py as usize * self.width as usize + px0 as usize) * self.spp + s;
                 let depth0 = d_x * sx as f64 + d_y * sy as f64 + d_c;
-                let depth_step = d_x * SUBPIXEL as f64;
+                let depth = [depth0, d_x * SUBPIXEL as f64];
+                let samples = Samples {
+                    row,
+                    stride: self.spp,
+                    first,
+                    last,
+                    origin: [sx, sy],
+                };
                 if self.spp == 1 {
-                    self.test(id, row, 1, first, last, depth0, depth_step);
+                    self.test(
+                        &mut brush,
+                        Samples {
+                            stride: 1,
+                            ..samples
+                        },
+                        depth,
+                    );
                 } else {
-                    self.test(id, row, self.spp, first, last, depth0, depth_step);
+                    self.test(&mut brush, samples, depth);
                 }
             }
         }
@@ -218,7 +249,7 @@ impl TileRaster {
     #[inline(always)]
     fn draw_lanes(
         &mut self,
-        id: TriangleId,
+        brush: &mut Brush,
         e: &[(i64, i64, i64, i64); 3],
         [sx0, sy0]: [i64; 2],
         [width, height]: [usize; 2],
@@ -249,16 +280,18 @@ impl TileRaster {
         let depth_x = (d_x * SUBPIXEL as f64) as f32;
         let lane_depth = F8::from_fn(|k| k as f32 * depth_x);
         let row_len = self.width as usize;
-        let row_x = e.map(|(_, b, ..)| b * SUBPIXEL);
+        let row_y = e.map(|(_, b, ..)| b * SUBPIXEL);
         for j in 0..height {
             let sy = sy0 + j as i64 * SUBPIXEL;
             let mut w = lane_x;
             for k in 0..3 {
-                let row = (w0[k] + row_x[k] * j as i64) as i32;
+                let row = (w0[k] + row_y[k] * j as i64) as i32;
                 w[k] = I8::splat(row).wrapping_add(lane_x[k]);
             }
             let depth_row = (d_x * sx0 as f64 + d_y * sy as f64 + d_c) as f32;
             let at = first + j * row_len;
+            // The row's colour planes, once a sample needs them.
+            let mut colour_row = None;
             for g in 0..groups {
                 // Inside: no edge value negative (sign bit of the or clear).
                 let inside = w[0].or(w[1]).or(w[2]).non_negative().and(in_box(g));
@@ -268,48 +301,55 @@ impl TileRaster {
                 if inside.none() {
                     continue;
                 }
+                let slot = at + g * LANES;
                 let depth = F8::splat(depth_row + (g * LANES) as f32 * depth_x) + lane_depth;
-                self.blend(at + g * LANES, inside, depth, id);
+                let stored: &mut [f32; LANES] =
+                    (&mut self.depth[slot..slot + LANES]).try_into().unwrap();
+                let old = F8(*stored);
+                let nearer = I8(depth.gt(old)).and(inside);
+                if nearer.none() {
+                    continue;
+                }
+                *stored = F8::select(nearer.0, depth, old).0;
+                match &mut brush.paint {
+                    Paint::Id(id) => {
+                        let seen: &mut [TriangleId; LANES] =
+                            (&mut self.seen[slot..slot + LANES]).try_into().unwrap();
+                        let old = I8::from_fn(|k| seen[k] as i32);
+                        let ids = I8::select(nearer, I8::splat(*id as i32), old);
+                        for (s, v) in seen.iter_mut().zip(ids.0) {
+                            *s = v as TriangleId;
+                        }
+                    }
+                    Paint::Colour(make) => {
+                        let planes = brush.planes.get_or_insert_with(make);
+                        let row = colour_row.get_or_insert_with(|| planes.row(sx0, sy));
+                        let i = F8::splat((g * LANES) as f32) + F8::from_fn(|k| k as f32);
+                        let c = Planes::lanes(row, i);
+                        for (plane, c) in self.colour.iter_mut().zip(c) {
+                            let stored: &mut [f32; LANES] =
+                                (&mut plane[slot..slot + LANES]).try_into().unwrap();
+                            *stored = F8::select(nearer.0, c, F8(*stored)).0;
+                        }
+                    }
+                }
             }
         }
         true
     }
 
-    /// The depth test of the eight samples from `slot` where `mask` holds.
+    /// The depth test of `samples`, of depth depth0 + i·step at sample i.
     #[inline(always)]
-    fn blend(&mut self, slot: usize, mask: I8, depth: F8, id: TriangleId) {
-        let stored: &mut [f32; LANES] = (&mut self.depth[slot..slot + LANES]).try_into().unwrap();
-        let seen: &mut [TriangleId; LANES] =
-            (&mut self.seen[slot..slot + LANES]).try_into().unwrap();
-        let old = F8(*stored);
-        let nearer = I8(depth.gt(old)).and(mask);
-        *stored = F8::select(nearer.0, depth, old).0;
-        let ids = I8::select(
-            nearer,
-            I8::splat(id as i32),
-            I8::from_fn(|k| seen[k] as i32),
-        );
-        for (s, v) in seen.iter_mut().zip(ids.0) {
-            *s = v as TriangleId;
-        }
-    }
-
-    /// The depth test of the samples `row + i·stride`, i ∈ [first, last],
-    /// of depth depth0 + i·step.
-    #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    fn test(
-        &mut self,
-        id: TriangleId,
-        row: usize,
-        stride: usize,
-        first: usize,
-        last: usize,
-        depth0: f64,
-        step: f64,
-    ) {
+    fn test(&mut self, brush: &mut Brush, samples: Samples, [depth0, step]: [f64; 2]) {
+        let Samples {
+            row,
+            stride,
+            first,
+            last,
+            origin: [sx, sy],
+        } = samples;
         let start = depth0 + first as f64 * step;
-        if stride == 1 {
+        if let (1, Paint::Id(id)) = (stride, &brush.paint) {
             // Contiguous samples: without branches, so that it vectorizes,
             // and along the row in f32 (the row's start is exact to f32).
             let (start, step) = (start as f32, step as f32);
@@ -321,7 +361,7 @@ impl TileRaster {
                 let depth = start + k as i32 as f32 * step;
                 let nearer = depth > *d;
                 *d = if nearer { depth } else { *d };
-                *s = if nearer { id } else { *s };
+                *s = if nearer { *id } else { *s };
             }
             return;
         }
@@ -330,10 +370,46 @@ impl TileRaster {
             let depth = (start + k as i32 as f64 * step) as f32;
             if depth > self.depth[slot] {
                 self.depth[slot] = depth;
-                self.seen[slot] = id;
+                match &mut brush.paint {
+                    Paint::Id(id) => self.seen[slot] = *id,
+                    Paint::Colour(make) => {
+                        let planes = brush.planes.get_or_insert_with(make);
+                        let c = planes.at(sx + (first + k) as i64 * SUBPIXEL, sy);
+                        for (plane, c) in self.colour.iter_mut().zip(c) {
+                            plane[slot] = c;
+                        }
+                    }
+                }
             }
         }
     }
+}
+
+/// What a triangle leaves in the samples where it is nearest, besides its
+/// depth.
+pub enum Paint<'p> {
+    /// Its id (a visibility buffer, shaded afterwards).
+    Id(TriangleId),
+    /// Its colour (shaded as drawn), from the planes this makes the first
+    /// time a sample needs them.
+    Colour(&'p mut dyn FnMut() -> Planes),
+}
+
+/// A [`Paint`] and the planes it has made.
+struct Brush<'p> {
+    paint: Paint<'p>,
+    planes: Option<Planes>,
+}
+
+/// The samples `row + i·stride`, i ∈ [first, last], of a row whose sample
+/// i = 0 is at `origin` (fixed point).
+#[derive(Clone, Copy)]
+struct Samples {
+    row: usize,
+    stride: usize,
+    first: usize,
+    last: usize,
+    origin: [i64; 2],
 }
 
 /// The pixels i ∈ [0, width) of a row where every edge value w_k + i·step_k
@@ -422,7 +498,7 @@ mod tests {
             let tile = |c: i32| (c as i64).div_euclid(SUBPIXEL * 64) * 64;
             let (x0, y0) = (tile(t.x[0]), tile(t.y[0]));
             r.clear(64, 64);
-            r.draw(&t, id as TriangleId, x0, y0);
+            r.draw(&t, Paint::Id(id as TriangleId), x0, y0);
             let e = t.edges();
             let mut on_edge = false;
             for py in 0..64 {
@@ -471,8 +547,8 @@ mod tests {
             wide.clear(64, 64);
             baseline.clear(64, 64);
             for (i, t) in tris.iter().enumerate() {
-                wide.draw(t, i as TriangleId, 0, 0);
-                baseline.draw_in(t, i as TriangleId, 0, 0);
+                wide.draw(t, Paint::Id(i as TriangleId), 0, 0);
+                baseline.draw_in(t, Paint::Id(i as TriangleId), 0, 0);
             }
             let covered = wide.seen.iter().filter(|&&s| s != NONE).count();
             assert!(covered > 1000, "{covered} samples covered");
