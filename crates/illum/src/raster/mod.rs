@@ -372,7 +372,7 @@ impl<'a> Rasterizer<'a> {
                         }
                         continue;
                     }
-                    raster.clear(tw, th);
+                    raster.clear(tw, th, phong);
                     for bin in &this.bins {
                         let order = &bin.order[bin.start[k] as usize..bin.start[k + 1] as usize];
                         for (j, &i) in order.iter().enumerate() {

@@ -136,7 +136,7 @@ impl ShadowMap {
 /// The depth map of `mesh` seen through `projection`.
 fn render(mesh: &RasterMesh, projection: Projection, fov: f32, size: u32) -> View {
     let mut raster = TileRaster::new(size, &[(SUBPIXEL / 2, SUBPIXEL / 2)]);
-    raster.clear(size, size);
+    raster.clear(size, size, true);
     let (mut tris, mut table) = (Vec::new(), Vec::new());
     for (id, t) in mesh.triangles.iter().enumerate() {
         let c = t.map(|v| projection.clip(mesh.positions[v as usize]));

@@ -45,7 +45,7 @@ fn coverage(tris: &[ScreenTriangle]) -> Vec<u32> {
     let mut count = vec![0u32; (W * W) as usize];
     for t in tris {
         let mut r = TileRaster::new(W, &[(128, 128)]);
-        r.clear(W, W);
+        r.clear(W, W, true);
         r.draw(t, Paint::Id(0), 0, 0);
         for (i, c) in count.iter_mut().enumerate() {
             *c += r.seen(i).is_some() as u32;
@@ -147,7 +147,7 @@ fn the_nearer_triangle_wins_in_either_order() {
     );
     for order in [[&near[0], &far[0]], [&far[0], &near[0]]] {
         let mut r = TileRaster::new(W, &[(128, 128)]);
-        r.clear(W, W);
+        r.clear(W, W, true);
         for t in order {
             r.draw(t, Paint::Id(t.triangle), 0, 0);
         }
@@ -201,7 +201,7 @@ fn perspective_correct_interpolation_finds_the_point_the_camera_ray_hits() {
     let want = ray.at(t);
     let error = |interpolation| {
         let mut r = TileRaster::new(W, &[(128, 128)]);
-        r.clear(W, W);
+        r.clear(W, W, true);
         r.draw(&tris[0], Paint::Id(0), 0, 0);
         assert!(r.seen(pixel.1 * W as usize + pixel.0).is_some(), "covered");
         (point_of(&tris[0], &table, pixel, interpolation, p) - want).length()

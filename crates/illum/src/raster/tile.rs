@@ -104,13 +104,16 @@ impl TileRaster {
         }
     }
 
-    /// Starts a tile of `width × height` pixels.
-    pub fn clear(&mut self, width: u32, height: u32) {
+    /// Starts a tile of `width × height` pixels; its ids are kept (for
+    /// [`Paint::Id`]) if `ids`, else only its depths and colours.
+    pub fn clear(&mut self, width: u32, height: u32, ids: bool) {
         self.width = width;
         self.height = height;
         let n = (width * height) as usize * self.spp;
         self.depth[..n].fill(0.0);
-        self.seen[..n].fill(NONE);
+        if ids {
+            self.seen[..n].fill(NONE);
+        }
     }
 
     /// The depth (1/w, 0 where nothing was drawn) of every sample.
@@ -497,7 +500,7 @@ mod tests {
             // The tile around the first corner, in pixels.
             let tile = |c: i32| (c as i64).div_euclid(SUBPIXEL * 64) * 64;
             let (x0, y0) = (tile(t.x[0]), tile(t.y[0]));
-            r.clear(64, 64);
+            r.clear(64, 64, true);
             r.draw(&t, Paint::Id(id as TriangleId), x0, y0);
             let e = t.edges();
             let mut on_edge = false;
@@ -544,8 +547,8 @@ mod tests {
         for offsets in [vec![(128, 128)], vec![(64, 64), (192, 192)]] {
             let mut wide = TileRaster::new(64, &offsets);
             let mut baseline = TileRaster::new(64, &offsets);
-            wide.clear(64, 64);
-            baseline.clear(64, 64);
+            wide.clear(64, 64, true);
+            baseline.clear(64, 64, true);
             for (i, t) in tris.iter().enumerate() {
                 wide.draw(t, Paint::Id(i as TriangleId), 0, 0);
                 baseline.draw_in(t, Paint::Id(i as TriangleId), 0, 0);
