@@ -15,7 +15,7 @@
 
 use glam::Vec3;
 
-use crate::brdf::Brdf;
+use crate::brdf::{Brdf, Model};
 use crate::lanes::{F8, Lane, V3, WIDTH};
 use crate::light::{AmbientLight, Source};
 use crate::scene::Material;
@@ -190,13 +190,37 @@ fn dispatch(
     arrays(packets, material, p, n, out)
 }
 
-/// [`radiance`] over arrays, eight points at a time.
+/// [`radiance`] over arrays, eight points at a time, with the material's
+/// model chosen once (so that the loop holds that model's formula only).
 #[inline(always)]
 fn arrays(packets: &Packets, material: u32, p: [&[f32]; 3], n: [&[f32]; 3], out: [&mut [f32]; 3]) {
+    match &packets.materials[material as usize].model {
+        Model::Lambert(f) => over(packets, material, p, n, out, |ci, co, _| {
+            f.eval_cosines(ci, co)
+        }),
+        Model::Phong(f) => over(packets, material, p, n, out, |ci, co, cio| {
+            f.eval_cosines(ci, co, cio)
+        }),
+        Model::Mirror(_) | Model::CookTorrance(_) => {
+            unreachable!("Packets::supports admits models with a cosine form only")
+        }
+    }
+}
+
+/// [`arrays`] with f_r(cos_i, cos_o, cos_io) = `model`.
+#[inline(always)]
+fn over(
+    packets: &Packets,
+    material: u32,
+    p: [&[f32]; 3],
+    n: [&[f32]; 3],
+    out: [&mut [f32]; 3],
+    model: impl Fn(F8, F8, F8) -> [F8; 3],
+) {
     let [r, g, b] = out;
     for i in (0..r.len()).step_by(WIDTH) {
         let lanes = |a: [&[f32]; 3]| V3::from(a.map(|c| F8::load(&c[i..i + WIDTH])));
-        let l = radiance(packets, lanes(p), lanes(n), material);
+        let l = radiance(packets, lanes(p), lanes(n), material, &model);
         r[i..i + WIDTH].copy_from_slice(&l[0].0);
         g[i..i + WIDTH].copy_from_slice(&l[1].0);
         b[i..i + WIDTH].copy_from_slice(&l[2].0);
@@ -205,7 +229,13 @@ fn arrays(packets: &Packets, material: u32, p: [&[f32]; 3], n: [&[f32]; 3], out:
 
 /// The local model at eight points: see the module's formula.
 #[inline(always)]
-fn radiance(packets: &Packets, p: V3<F8>, n: V3<F8>, material: u32) -> [F8; 3] {
+fn radiance(
+    packets: &Packets,
+    p: V3<F8>,
+    n: V3<F8>,
+    material: u32,
+    model: &impl Fn(F8, F8, F8) -> [F8; 3],
+) -> [F8; 3] {
     let zero = F8::splat(0.0);
     let m = &packets.materials[material as usize];
     let length = n.dot(n).sqrt();
@@ -241,9 +271,7 @@ fn radiance(packets: &Packets, p: V3<F8>, n: V3<F8>, material: u32) -> [F8; 3] {
             }
         };
         let cos_i = n_s.dot(wi);
-        let Some(f) = m.model.eval_cosines(cos_i, cos_o, wi.dot(wo)) else {
-            unreachable!("Packets::supports admits models with a cosine form only")
-        };
+        let f = model(cos_i, cos_o, wi.dot(wo));
         let lit = cos_i.gt(zero);
         let e = intensity.to_array();
         for c in 0..3 {
@@ -295,7 +323,8 @@ mod tests {
             let [r, g, b] = &mut l;
             dispatch(&packets, 0, p, n, [r, g, b]);
             let lanes = |a: [&[f32]; 3]| V3::from(a.map(F8::load));
-            let want = radiance(&packets, lanes(p), lanes(n), 0);
+            let model = |ci, co, cio| s.materials[0].model.eval_cosines(ci, co, cio).unwrap();
+            let want = radiance(&packets, lanes(p), lanes(n), 0, &model);
             for (l, want) in l.iter().zip(want) {
                 for (a, b) in l.iter().zip(want.0) {
                     assert_eq!(a.to_bits(), b.to_bits());
