@@ -15,7 +15,7 @@
 
 use glam::Vec3;
 
-use crate::brdf::{Brdf, Model};
+use crate::brdf::{Brdf, Lambert, Model, Phong};
 use crate::lanes::{F8, Lane, V3, WIDTH};
 use crate::light::{AmbientLight, Source};
 use crate::scene::Material;
@@ -195,19 +195,34 @@ fn dispatch(
 #[inline(always)]
 fn arrays(packets: &Packets, material: u32, p: [&[f32]; 3], n: [&[f32]; 3], out: [&mut [f32]; 3]) {
     match &packets.materials[material as usize].model {
-        Model::Lambert(f) => over(packets, material, p, n, out, |ci, co, _| {
-            f.eval_cosines(ci, co)
-        }),
-        Model::Phong(f) => over(packets, material, p, n, out, |ci, co, cio| {
-            f.eval_cosines(ci, co, cio)
-        }),
+        Model::Lambert(f) => over(packets, material, p, n, out, f),
+        Model::Phong(f) => over(packets, material, p, n, out, f),
         Model::Mirror(_) | Model::CookTorrance(_) => {
             unreachable!("Packets::supports admits models with a cosine form only")
         }
     }
 }
 
-/// [`arrays`] with f_r(cos_i, cos_o, cos_io) = `model`.
+/// A model with a form over lanes: f_r per channel from N·L, N·V and L·V.
+trait Cosines {
+    fn f_r(&self, cos_i: F8, cos_o: F8, cos_io: F8) -> [F8; 3];
+}
+
+impl Cosines for Lambert {
+    #[inline(always)]
+    fn f_r(&self, cos_i: F8, cos_o: F8, _: F8) -> [F8; 3] {
+        self.eval_cosines(cos_i, cos_o)
+    }
+}
+
+impl Cosines for Phong {
+    #[inline(always)]
+    fn f_r(&self, cos_i: F8, cos_o: F8, cos_io: F8) -> [F8; 3] {
+        self.eval_cosines(cos_i, cos_o, cos_io)
+    }
+}
+
+/// [`arrays`] for the material's model `model`.
 #[inline(always)]
 fn over(
     packets: &Packets,
@@ -215,12 +230,12 @@ fn over(
     p: [&[f32]; 3],
     n: [&[f32]; 3],
     out: [&mut [f32]; 3],
-    model: impl Fn(F8, F8, F8) -> [F8; 3],
+    model: &impl Cosines,
 ) {
     let [r, g, b] = out;
     for i in (0..r.len()).step_by(WIDTH) {
         let lanes = |a: [&[f32]; 3]| V3::from(a.map(|c| F8::load(&c[i..i + WIDTH])));
-        let l = radiance(packets, lanes(p), lanes(n), material, &model);
+        let l = radiance(packets, lanes(p), lanes(n), material, model);
         r[i..i + WIDTH].copy_from_slice(&l[0].0);
         g[i..i + WIDTH].copy_from_slice(&l[1].0);
         b[i..i + WIDTH].copy_from_slice(&l[2].0);
@@ -234,7 +249,7 @@ fn radiance(
     p: V3<F8>,
     n: V3<F8>,
     material: u32,
-    model: &impl Fn(F8, F8, F8) -> [F8; 3],
+    model: &impl Cosines,
 ) -> [F8; 3] {
     let zero = F8::splat(0.0);
     let m = &packets.materials[material as usize];
@@ -271,7 +286,7 @@ fn radiance(
             }
         };
         let cos_i = n_s.dot(wi);
-        let f = model(cos_i, cos_o, wi.dot(wo));
+        let f = model.f_r(cos_i, cos_o, wi.dot(wo));
         let lit = cos_i.gt(zero);
         let e = intensity.to_array();
         for c in 0..3 {
@@ -323,8 +338,10 @@ mod tests {
             let [r, g, b] = &mut l;
             dispatch(&packets, 0, p, n, [r, g, b]);
             let lanes = |a: [&[f32]; 3]| V3::from(a.map(F8::load));
-            let model = |ci, co, cio| s.materials[0].model.eval_cosines(ci, co, cio).unwrap();
-            let want = radiance(&packets, lanes(p), lanes(n), 0, &model);
+            let Model::Phong(model) = &s.materials[0].model else {
+                panic!("a Phong material")
+            };
+            let want = radiance(&packets, lanes(p), lanes(n), 0, model);
             for (l, want) in l.iter().zip(want) {
                 for (a, b) in l.iter().zip(want.0) {
                     assert_eq!(a.to_bits(), b.to_bits());
