@@ -15,11 +15,12 @@
 //! pipeline: vertices to clip space ([`setup::Projection`]), clipping at
 //! the near plane and a guard band, fixed-point screen coordinates, binning
 //! into 64-pixel tiles, then per tile (in parallel) edge functions with a
-//! top-left fill rule, a z-buffer of 1/w and the id of the triangle each
-//! sample sees (`tile`); then, for the visible samples only, the vertex
-//! values interpolated perspective-correctly (or, for the classic artifact,
-//! screen-linearly; `corners`) and shaded. The image is the same for any
-//! number of threads.
+//! top-left fill rule and a z-buffer of 1/w (`tile`). Flat and Gouraud
+//! colours are written as the triangles are drawn (the vertex colours
+//! interpolated perspective-correctly or, for the classic artifact,
+//! screen-linearly; `corners`); Phong shading keeps the id of the triangle
+//! each sample sees and interpolates and shades the visible samples only.
+//! The image is the same for any number of threads.
 
 mod corners;
 mod memory;

@@ -1,6 +1,10 @@
-//! Rasterizing the triangles of one tile into a visibility buffer: edge
-//! functions on fixed-point coordinates, the top-left fill rule, a z-buffer
-//! of 1/w per sample, and per sample the id of the triangle it sees.
+//! Rasterizing the triangles of one tile: edge functions on fixed-point
+//! coordinates, the top-left fill rule, a z-buffer of 1/w per sample, and
+//! per sample what the nearest triangle leaves ([`Paint`]): its id (a
+//! visibility buffer, for Phong shading) or its colour (flat and Gouraud,
+//! shaded as drawn). Small triangles' rows go eight pixels at a time with
+//! the inside test in exact 32-bit lanes; large ones row by row, each
+//! row's inside span found by exact integer division.
 //!
 //! With the vertices ordered so that the signed area A is positive, the
 //! edge function of edge a → b at p is E(p) = (b_x − a_x)(p_y − a_y) −
@@ -8,8 +12,8 @@
 //! belongs to the triangle only if the edge is a top edge (horizontal,
 //! b_x > a_x) or a left edge (b_y < a_y): of two triangles sharing the
 //! edge, exactly one draws it. Depth is the interpolated 1/w (affine on
-//! the screen), the larger nearer, ties kept by the first drawn.
-//! Attributes are interpolated afterwards, only at the samples that stay
+//! the screen), the larger nearer, ties kept by the first drawn. Phong's
+//! attributes are interpolated afterwards, only at the samples that stay
 //! visible ([`super::corners`]).
 
 use super::corners::Planes;
@@ -421,11 +425,19 @@ struct Samples {
 #[inline(always)]
 fn span(w: [i64; 3], step: [i64; 3], width: usize) -> Option<(usize, usize)> {
     if width <= 4 {
-        // Few pixels (small triangles): test each, no division needed.
-        let inside = |i: usize| (0..3).all(|k| w[k] + i as i64 * step[k] >= 0);
-        let first = (0..width).find(|&i| inside(i))?;
-        let last = (first..width).rev().find(|&i| inside(i))?;
-        return Some((first, last));
+        // Few pixels (small triangles): test each, no division needed,
+        // without branches (inside: no edge value negative, the sign bit
+        // of their or clear).
+        let mut inside = 0u32;
+        for i in 0..4 {
+            let v = |k: usize| w[k] + i as i64 * step[k];
+            let hit = (i < width) & ((v(0) | v(1) | v(2)) >= 0);
+            inside |= (hit as u32) << i;
+        }
+        return (inside != 0).then(|| {
+            let first = inside.trailing_zeros() as usize;
+            (first, (31 - inside.leading_zeros()) as usize)
+        });
     }
     let (mut first, mut last) = (0i64, width as i64 - 1);
     for k in 0..3 {
