@@ -36,7 +36,7 @@ pub use shadow::ShadowMap;
 
 use std::time::Instant;
 
-use glam::{Vec2, Vec3, Vec4};
+use glam::{Vec2, Vec3};
 use rayon::prelude::*;
 
 use corners::{CornerCache, Corners, Planes};
@@ -153,7 +153,6 @@ pub struct Rasterizer<'a> {
     /// The eight-lane local model, if the lights allow it (no shadows).
     packets: Option<Packets<'a>>,
     // Buffers kept from frame to frame.
-    clip: Vec<Vec4>,
     vertices: Vec<ScreenVertex>,
     colours: Vec<Rgb>,
     bins: Vec<Bin>,
@@ -271,7 +270,6 @@ impl<'a> Rasterizer<'a> {
             projection: Projection::new(&scene.camera, 1e-5 * size),
             samples,
             vertex_material,
-            clip: Vec::new(),
             vertices: Vec::new(),
             colours: Vec::new(),
             bins: Vec::new(),
@@ -821,14 +819,12 @@ impl<'a> Rasterizer<'a> {
     /// triangles kept in draw order.
     fn bin(&mut self) {
         let proj = self.projection;
+        // Clip space is kept for no vertex: the few triangles that need
+        // clipping transform theirs again.
         self.mesh
             .positions
             .par_iter()
-            .map(|&p| proj.clip(p))
-            .collect_into_vec(&mut self.clip);
-        self.clip
-            .par_iter()
-            .map(|&c| proj.vertex(c))
+            .map(|&p| proj.vertex(proj.clip(p)))
             .collect_into_vec(&mut self.vertices);
         let (w, h) = (proj.width as i64, proj.height as i64);
         let tiles_x = proj.width.div_ceil(TILE) as i64;
@@ -840,7 +836,8 @@ impl<'a> Rasterizer<'a> {
             .clamp(CHUNK[0], CHUNK[1]);
         let chunks = n.div_ceil(chunk);
         self.bins.resize_with(chunks, Bin::default);
-        let (clip, vertices, cull) = (&self.clip, &self.vertices, self.settings.cull_backfaces);
+        let (positions, vertices) = (&self.mesh.positions, &self.vertices);
+        let cull = self.settings.cull_backfaces;
         self.bins
             .par_iter_mut()
             .zip(self.mesh.triangles.par_chunks(chunk))
@@ -851,7 +848,7 @@ impl<'a> Rasterizer<'a> {
                 for (k, t) in tris.iter().enumerate() {
                     let id = (index * chunk + k) as u32;
                     let v = t.map(|i| vertices[i as usize]);
-                    let c = || t.map(|i| clip[i as usize]);
+                    let c = || t.map(|i| proj.clip(positions[i as usize]));
                     setup::setup(&proj, v, c, id, cull, &mut bin.triangles, &mut bin.table);
                 }
                 // The tiles each triangle's box touches, counted, then the
