@@ -372,6 +372,7 @@ impl<'a> Rasterizer<'a> {
                         continue;
                     }
                     raster.clear(tw, th, phong);
+                    let origin = (x0 as i64, y0 as i64);
                     for bin in &this.bins {
                         let order = &bin.order[bin.start[k] as usize..bin.start[k + 1] as usize];
                         for (j, &i) in order.iter().enumerate() {
@@ -381,7 +382,7 @@ impl<'a> Rasterizer<'a> {
                             }
                             let t = &bin.triangles[i as usize];
                             let id = bin.base + i;
-                            let (x0, y0) = (x0 as i64, y0 as i64);
+                            let (x0, y0) = origin;
                             if phong {
                                 raster.draw(t, Paint::Id(id), x0, y0);
                             } else {

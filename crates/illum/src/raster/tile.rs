@@ -285,7 +285,8 @@ impl TileRaster {
         let lane = I8::from_fn(|k| k as i32);
         let in_box = |g: usize| lane.less_than(I8::splat((width - g * LANES) as i32));
         let depth_x = (d_x * SUBPIXEL as f64) as f32;
-        let lane_depth = F8::from_fn(|k| k as f32 * depth_x);
+        let lane_f = F8::from_fn(|k| k as f32);
+        let lane_depth = lane_f * F8::splat(depth_x);
         let row_len = self.width as usize;
         let row_y = e.map(|(_, b, ..)| b * SUBPIXEL);
         for j in 0..height {
@@ -331,7 +332,7 @@ impl TileRaster {
                     Paint::Colour(make) => {
                         let planes = brush.planes.get_or_insert_with(make);
                         let row = colour_row.get_or_insert_with(|| planes.row(sx0, sy));
-                        let i = F8::splat((g * LANES) as f32) + F8::from_fn(|k| k as f32);
+                        let i = F8::splat((g * LANES) as f32) + lane_f;
                         let c = Planes::lanes(row, i);
                         for (plane, c) in self.colour.iter_mut().zip(c) {
                             let stored: &mut [f32; LANES] =
