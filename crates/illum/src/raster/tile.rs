@@ -12,7 +12,9 @@
 //! belongs to the triangle only if the edge is a top edge (horizontal,
 //! b_x > a_x) or a left edge (b_y < a_y): of two triangles sharing the
 //! edge, exactly one draws it. Depth is the interpolated 1/w (affine on
-//! the screen), the larger nearer, ties kept by the first drawn. Phong's
+//! the screen), the larger nearer, ties kept by the first drawn; a
+//! triangle of a few samples that lies behind all of them is skipped
+//! before it is set up (an early depth test). Phong's
 //! attributes are interpolated afterwards, only at the samples that stay
 //! visible ([`super::corners`]).
 
@@ -37,6 +39,10 @@ pub struct TileRaster {
     /// with [`Paint::Colour`] (where the depth is not 0).
     colour: [Vec<f32>; 3],
 }
+
+/// The most samples a triangle's box may hold for the early depth test
+/// ([`TileRaster::hidden`]).
+const EARLY_Z: usize = 8;
 
 /// The number under which a tile keeps a triangle.
 pub type TriangleId = u32;
@@ -176,7 +182,7 @@ impl TileRaster {
         let [px, py] = self.offset_box.pixels(t);
         let (px0, px1) = ((px.0 - x0).max(0), (px.1 - x0).min(self.width as i64 - 1));
         let (py0, py1) = ((py.0 - y0).max(0), (py.1 - y0).min(self.height as i64 - 1));
-        if px0 > px1 || py0 > py1 {
+        if px0 > px1 || py0 > py1 || self.hidden(t, [px0, px1], [py0, py1]) {
             return;
         }
         let area = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
@@ -246,6 +252,31 @@ impl TileRaster {
                 }
             }
         }
+    }
+
+    /// Whether every sample of the pixels [x0, x1] × [y0, y1] (at most
+    /// [`EARLY_Z`] samples; false for more) already holds a surface nearer
+    /// than any point of `t` can be: its 1/w, interpolated between the
+    /// vertices', is at most the greatest of theirs (with a margin far
+    /// above the rounding of the interpolation), so that `t` would win no
+    /// depth test there. Most triangles of a fine mesh are that small, and
+    /// without culling the far half of a closed mesh is drawn too.
+    #[inline(always)]
+    fn hidden(&self, t: &ScreenTriangle, [x0, x1]: [i64; 2], [y0, y1]: [i64; 2]) -> bool {
+        let (w, h) = ((x1 - x0 + 1) as usize, (y1 - y0 + 1) as usize);
+        if w * h * self.spp > EARLY_Z {
+            return false;
+        }
+        let near = t.inv_w[0].max(t.inv_w[1]).max(t.inv_w[2]);
+        let bound = near + near * (1.0 / 65536.0);
+        let mut hidden = true;
+        for y in y0 as usize..y0 as usize + h {
+            let row = (y * self.width as usize + x0 as usize) * self.spp;
+            for d in &self.depth[row..row + w * self.spp] {
+                hidden &= *d > bound;
+            }
+        }
+        hidden
     }
 
     /// [`TileRaster::draw_in`] for one sample per pixel in the box of
@@ -463,6 +494,41 @@ mod tests {
     use crate::raster::setup::{Projection, setup};
     use crate::scene::Camera;
     use crate::test_support::Rng;
+
+    #[test]
+    fn the_early_depth_test_skips_only_triangles_behind_every_sample() {
+        let mut r = TileRaster::new(64, &[(128, 128)]);
+        r.clear(64, 64, true);
+        let triangle = |x: [i32; 3], y: [i32; 3], inv_w: f32| ScreenTriangle {
+            x,
+            y,
+            inv_w: [inv_w; 3],
+            triangle: 0,
+            weights: crate::raster::setup::IDENTITY,
+        };
+        // The whole tile at 1/w = 0.5 (w = 2).
+        let wall = triangle([0, 32768, 0], [0, 0, 32768], 0.5);
+        r.draw(&wall, Paint::Id(1), 0, 0);
+        // A triangle of a few hundredths of a pixel around the centre of
+        // pixel (10, 10), its box that one pixel.
+        let speck = |inv_w| triangle([2600, 2800, 2600], [2600, 2600, 2800], inv_w);
+        let s = 10 * 64 + 10;
+        assert_eq!(r.offset_box.pixels(&speck(0.5))[0], (10, 10));
+        // Farther than the wall: skipped, and it could win nothing.
+        assert!(r.hidden(&speck(0.4), [10, 10], [10, 10]));
+        assert!(r.hidden(&speck(0.49), [9, 11], [10, 11]));
+        r.draw(&speck(0.4), Paint::Id(2), 0, 0);
+        assert_eq!(r.seen(s), Some(1));
+        // As near as the wall (a tie, which the first drawn keeps) or the
+        // least bit nearer: drawn, and the nearer one wins its sample.
+        for (inv_w, id, winner) in [(0.5, 3, 1), (0.5f32.next_up(), 4, 4)] {
+            assert!(!r.hidden(&speck(inv_w), [10, 10], [10, 10]));
+            r.draw(&speck(inv_w), Paint::Id(id), 0, 0);
+            assert_eq!(r.seen(s), Some(winner), "1/w = {inv_w}");
+        }
+        // A box of more samples than the test reads is never skipped.
+        assert!(!r.hidden(&speck(0.1), [0, 3], [0, 2]));
+    }
 
     #[test]
     fn a_triangle_covers_exactly_the_samples_its_edge_functions_hold() {
