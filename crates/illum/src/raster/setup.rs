@@ -157,6 +157,7 @@ impl ScreenTriangle {
 /// weights of clipped ones to `table`. `cull` drops triangles facing away
 /// from the camera (clockwise on screen).
 #[allow(clippy::too_many_arguments)]
+#[inline]
 pub fn setup(
     proj: &Projection,
     v: [ScreenVertex; 3],
@@ -214,6 +215,7 @@ pub fn setup(
     }
 }
 
+#[inline(always)]
 fn emit(
     v: [ScreenVertex; 3],
     weights: Option<[Vec3; 3]>,
