@@ -822,11 +822,7 @@ impl<'a> Rasterizer<'a> {
         let proj = self.projection;
         // Clip space is kept for no vertex: the few triangles that need
         // clipping transform theirs again.
-        self.mesh
-            .positions
-            .par_iter()
-            .map(|&p| proj.vertex(proj.clip(p)))
-            .collect_into_vec(&mut self.vertices);
+        proj.vertices(&self.mesh.positions, &mut self.vertices);
         let (w, h) = (proj.width as i64, proj.height as i64);
         let tiles_x = proj.width.div_ceil(TILE) as i64;
         let tiles_y = proj.height.div_ceil(TILE) as i64;

@@ -49,7 +49,7 @@ impl Projection {
     }
 
     /// (x_c, y_c, w) of a world point, in a Vec4 with 0 last.
-    #[inline]
+    #[inline(always)]
     pub fn clip(&self, p: Vec3) -> Vec4 {
         let d = p - self.eye;
         Vec4::new(d.dot(self.sx), d.dot(self.sy), d.dot(self.forward), 0.0)
@@ -84,24 +84,61 @@ fn round(v: f32) -> i32 {
 }
 
 impl Projection {
-    /// The vertex stage for clip-space point `c`.
-    #[inline]
+    /// The vertex stage for clip-space point `c`: without branches (the
+    /// point is projected whatever its outcode, and what a point outside
+    /// gives is not kept), so that [`Projection::vertices`] goes eight
+    /// points at a time.
+    #[inline(always)]
     pub fn vertex(&self, c: Vec4) -> ScreenVertex {
         let mut outcode = 0;
         for (k, plane) in PLANES.iter().enumerate() {
             outcode |= ((plane(c, self.near) < 0.0) as u32) << k;
         }
-        if outcode != 0 {
-            return ScreenVertex {
-                outcode,
-                ..Default::default()
-            };
+        let s = self.project(c);
+        let inside = outcode == 0;
+        ScreenVertex {
+            x: if inside { s.x } else { 0 },
+            y: if inside { s.y } else { 0 },
+            inv_w: if inside { s.inv_w } else { 0.0 },
+            outcode,
         }
-        self.project(c)
+    }
+
+    /// [`Projection::vertex`] of every world point of `positions` (its
+    /// clip coordinates), into `out`, in parallel chunks, compiled for AVX2
+    /// where the processor has it (the same bits).
+    pub fn vertices(&self, positions: &[Vec3], out: &mut Vec<ScreenVertex>) {
+        use rayon::prelude::*;
+        out.clear();
+        out.resize(positions.len(), ScreenVertex::default());
+        const CHUNK: usize = 8192;
+        out.par_chunks_mut(CHUNK)
+            .zip(positions.par_chunks(CHUNK))
+            .for_each(|(out, positions)| {
+                #[cfg(target_arch = "x86_64")]
+                if std::arch::is_x86_feature_detected!("avx2") {
+                    // SAFETY: the processor has AVX2, checked above.
+                    return unsafe { self.vertices_wide(positions, out) };
+                }
+                self.vertices_in(positions, out)
+            });
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn vertices_wide(&self, positions: &[Vec3], out: &mut [ScreenVertex]) {
+        self.vertices_in(positions, out)
+    }
+
+    #[inline(always)]
+    fn vertices_in(&self, positions: &[Vec3], out: &mut [ScreenVertex]) {
+        for (p, v) in positions.iter().zip(out) {
+            *v = self.vertex(self.clip(*p));
+        }
     }
 
     /// The fixed-point screen position and 1/w of a clip-space point with w > 0.
-    #[inline]
+    #[inline(always)]
     fn project(&self, c: Vec4) -> ScreenVertex {
         let inv_w = 1.0 / c.z;
         let x = 0.5 * self.width as f32 * (1.0 + c.x * inv_w);
