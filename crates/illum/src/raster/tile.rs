@@ -257,10 +257,13 @@ impl TileRaster {
     /// Whether every sample of the pixels [x0, x1] × [y0, y1] (at most
     /// [`EARLY_Z`] samples; false for more) already holds a surface nearer
     /// than any point of `t` can be: its 1/w, interpolated between the
-    /// vertices', is at most the greatest of theirs (with a margin far
-    /// above the rounding of the interpolation), so that `t` would win no
-    /// depth test there. Most triangles of a fine mesh are that small, and
-    /// without culling the far half of a closed mesh is drawn too.
+    /// vertices', is at most the greatest of theirs, so that `t` would win
+    /// no depth test there. The margin of 2⁻¹⁶ lies far above the rounding
+    /// of the interpolation except on needle-thin triangles (an area of a
+    /// few 1/256² pixel, whose f32 depth steps can err by more); there the
+    /// test follows the exact depth. Most triangles of a fine mesh are
+    /// that small, and without culling the far half of a closed mesh is
+    /// drawn too.
     #[inline(always)]
     fn hidden(&self, t: &ScreenTriangle, [x0, x1]: [i64; 2], [y0, y1]: [i64; 2]) -> bool {
         let (w, h) = ((x1 - x0 + 1) as usize, (y1 - y0 + 1) as usize);
