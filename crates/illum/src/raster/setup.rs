@@ -10,6 +10,7 @@
 //! their barycentric weights in the original triangle, then fanned.
 
 use glam::{Vec3, Vec4};
+use rayon::prelude::*;
 
 use crate::scene::Camera;
 
@@ -108,7 +109,6 @@ impl Projection {
     /// clip coordinates), into `out`, in parallel chunks, compiled for AVX2
     /// where the processor has it (the same bits).
     pub fn vertices(&self, positions: &[Vec3], out: &mut Vec<ScreenVertex>) {
-        use rayon::prelude::*;
         out.clear();
         out.resize(positions.len(), ScreenVertex::default());
         const CHUNK: usize = 8192;
@@ -124,12 +124,14 @@ impl Projection {
             });
     }
 
+    /// [`Projection::vertices_in`] compiled for AVX2.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     fn vertices_wide(&self, positions: &[Vec3], out: &mut [ScreenVertex]) {
         self.vertices_in(positions, out)
     }
 
+    /// One chunk of [`Projection::vertices`].
     #[inline(always)]
     fn vertices_in(&self, positions: &[Vec3], out: &mut [ScreenVertex]) {
         for (p, v) in positions.iter().zip(out) {
