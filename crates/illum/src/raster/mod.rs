@@ -699,7 +699,7 @@ impl<'a> Rasterizer<'a> {
         let mut colours = std::mem::take(&mut self.colours);
         let lit = &self.lit.as_ref().unwrap().1;
         let clamp = shading == ShadingMode::Gouraud && self.settings.clamp_vertex_colours;
-        colours.clear();
+        // Every colour is written below: resized, not cleared.
         colours.resize(lit.len, Rgb::BLACK);
         colours
             .par_chunks_mut(LIGHT_CHUNK)

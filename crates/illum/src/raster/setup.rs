@@ -109,7 +109,7 @@ impl Projection {
     /// clip coordinates), into `out`, in parallel chunks, compiled for AVX2
     /// where the processor has it (the same bits).
     pub fn vertices(&self, positions: &[Vec3], out: &mut Vec<ScreenVertex>) {
-        out.clear();
+        // Every element is written below: resized, not cleared.
         out.resize(positions.len(), ScreenVertex::default());
         const CHUNK: usize = 8192;
         out.par_chunks_mut(CHUNK)

@@ -157,34 +157,56 @@ impl TileRaster {
     }
 
     /// Draws triangle `t` into the tile whose top-left pixel is (x0, y0):
-    /// the samples it wins keep its depth and what `paint` says.
+    /// the samples it wins keep its depth and what `paint` says. Inlined
+    /// where it is called, so that a triangle with no sample in the tile
+    /// or behind all of its samples (most of a fine mesh) costs no call.
+    #[inline(always)]
     pub fn draw(&mut self, t: &ScreenTriangle, paint: Paint, x0: i64, y0: i64) {
+        let Some(pixels) = self.candidates(t, x0, y0) else {
+            return;
+        };
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the processor has AVX2, checked above.
-            return unsafe { self.draw_wide(t, paint, x0, y0) };
+            return unsafe { self.draw_wide(t, paint, pixels) };
         }
-        self.draw_in(t, paint, x0, y0)
+        self.draw_in(t, paint, pixels)
     }
 
-    /// [`TileRaster::draw`] compiled for AVX2: the depth test of a row in
-    /// eight lanes (the same bits: no fused or approximate instructions).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    fn draw_wide(&mut self, t: &ScreenTriangle, paint: Paint, x0: i64, y0: i64) {
-        self.draw_in(t, paint, x0, y0)
-    }
-
+    /// The pixels of the tile at (x0, y0) where `t` may win a sample: those
+    /// with a sample position inside its box; none if there are none or
+    /// if `t` is [`TileRaster::hidden`] there.
     #[inline(always)]
-    fn draw_in(&mut self, t: &ScreenTriangle, paint: Paint, x0: i64, y0: i64) {
-        let (x, y) = (t.x.map(|v| v as i64), t.y.map(|v| v as i64));
-        // The pixels with a sample position inside the box, within the tile.
+    fn candidates(&self, t: &ScreenTriangle, x0: i64, y0: i64) -> Option<Pixels> {
         let [px, py] = self.offset_box.pixels(t);
         let (px0, px1) = ((px.0 - x0).max(0), (px.1 - x0).min(self.width as i64 - 1));
         let (py0, py1) = ((py.0 - y0).max(0), (py.1 - y0).min(self.height as i64 - 1));
-        if px0 > px1 || py0 > py1 || self.hidden(t, [px0, px1], [py0, py1]) {
-            return;
-        }
+        let empty = px0 > px1 || py0 > py1;
+        (!empty && !self.hidden(t, [px0, px1], [py0, py1])).then_some(Pixels {
+            x: [px0, px1],
+            y: [py0, py1],
+            origin: [x0, y0],
+        })
+    }
+
+    /// [`TileRaster::draw_in`] compiled for AVX2: the depth test of a row in
+    /// eight lanes (the same bits: no fused or approximate instructions).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    #[inline(never)]
+    fn draw_wide(&mut self, t: &ScreenTriangle, paint: Paint, pixels: Pixels) {
+        self.draw_in(t, paint, pixels)
+    }
+
+    /// The drawing of `t` in its `pixels` of the tile.
+    #[inline(always)]
+    fn draw_in(&mut self, t: &ScreenTriangle, paint: Paint, pixels: Pixels) {
+        let Pixels {
+            x: [px0, px1],
+            y: [py0, py1],
+            origin: [x0, y0],
+        } = pixels;
+        let (x, y) = (t.x.map(|v| v as i64), t.y.map(|v| v as i64));
         let area = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
         debug_assert!(area > 0);
         // The edge functions (a, b, c) = (−dy, dx, …) and the tie-breaking
@@ -270,13 +292,19 @@ impl TileRaster {
         if w * h * self.spp > EARLY_Z {
             return false;
         }
-        let near = t.inv_w[0].max(t.inv_w[1]).max(t.inv_w[2]);
+        // (The 1/w of a screen vertex is finite and positive: no NaN case.)
+        let max = |a: f32, b: f32| if a > b { a } else { b };
+        let near = max(max(t.inv_w[0], t.inv_w[1]), t.inv_w[2]);
         let bound = near + near * (1.0 / 65536.0);
+        // Each row's samples as the first of eight read from its start (the
+        // buffers have room for eight from any sample), without branches.
+        let samples = w * self.spp;
         let mut hidden = true;
         for y in y0 as usize..y0 as usize + h {
             let row = (y * self.width as usize + x0 as usize) * self.spp;
-            for d in &self.depth[row..row + w * self.spp] {
-                hidden &= *d > bound;
+            let depths: &[f32; LANES] = self.depth[row..row + LANES].try_into().unwrap();
+            for (k, d) in depths.iter().enumerate() {
+                hidden &= k >= samples || *d > bound;
             }
         }
         hidden
@@ -441,6 +469,15 @@ pub enum Paint<'p> {
 struct Brush<'p> {
     paint: Paint<'p>,
     planes: Option<Planes>,
+}
+
+/// The pixels [x0, x1] × [y0, y1] of a tile whose top-left pixel is at
+/// `origin` on the screen, where a triangle may win samples.
+#[derive(Clone, Copy)]
+struct Pixels {
+    x: [i64; 2],
+    y: [i64; 2],
+    origin: [i64; 2],
 }
 
 /// The samples `row + i·stride`, i ∈ [first, last], of a row whose sample
@@ -611,8 +648,9 @@ mod tests {
     #[test]
     fn the_wide_and_the_baseline_instructions_draw_the_same_bits() {
         // `draw` runs the AVX2 build where the processor has it; it must
-        // agree with the baseline build bit for bit, depths and ids, for
-        // overlapping triangles of all sizes, with one and two samples.
+        // agree with the baseline build (`draw` without `draw_wide`) bit
+        // for bit, depths and ids, for overlapping triangles of all sizes,
+        // with one and two samples.
         let cam = Camera::new(Vec3::ZERO, -Vec3::Z, Vec3::Y, 90.0, 64, 64).unwrap();
         let proj = Projection::new(&cam, 1e-3);
         let mut rng = Rng::new(3);
@@ -633,7 +671,9 @@ mod tests {
             baseline.clear(64, 64, true);
             for (i, t) in tris.iter().enumerate() {
                 wide.draw(t, Paint::Id(i as TriangleId), 0, 0);
-                baseline.draw_in(t, Paint::Id(i as TriangleId), 0, 0);
+                if let Some(pixels) = baseline.candidates(t, 0, 0) {
+                    baseline.draw_in(t, Paint::Id(i as TriangleId), pixels);
+                }
             }
             let covered = wide.seen.iter().filter(|&&s| s != NONE).count();
             assert!(covered > 1000, "{covered} samples covered");
