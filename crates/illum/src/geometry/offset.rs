@@ -20,20 +20,63 @@ pub const fn gamma(n: i32) -> f32 {
 pub fn offset_ray_origin(p: Vec3, p_error: Vec3, n: Vec3) -> Vec3 {
     let d = n.abs().dot(p_error);
     let offset = d * n;
-    let mut o = p + offset;
-    for i in 0..3 {
-        if offset[i] > 0.0 {
-            o[i] = o[i].next_up();
-        } else if offset[i] < 0.0 {
-            o[i] = o[i].next_down();
-        }
-    }
-    o
+    let o = p + offset;
+    let step = |o: f32, offset: f32| ulp_step(o, (offset > 0.0) as i32 - (offset < 0.0) as i32);
+    Vec3::new(
+        step(o.x, offset.x),
+        step(o.y, offset.y),
+        step(o.z, offset.z),
+    )
+}
+
+/// x moved `step` (−1, 0 or 1) ulps towards +∞, without branches (the
+/// offset's signs follow the normal, which no branch predictor can
+/// follow): on the f32 values ordered as integers, where both zeros are 0.
+/// As `next_up` and `next_down` for finite x, except that −0 stepped by 0
+/// and −min stepped up come out as +0 (equal values); infinities and NaN
+/// stay as they are.
+#[inline(always)]
+fn ulp_step(x: f32, step: i32) -> f32 {
+    // An involution between the bits of an f32 and its rank.
+    let order = |b: i32| if b >= 0 { b } else { i32::MIN.wrapping_sub(b) };
+    let stepped = f32::from_bits(order(order(x.to_bits() as i32).wrapping_add(step)) as u32);
+    if x.is_finite() { stepped } else { x }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_step_of_one_ulp_is_next_up_and_next_down() {
+        for x in [
+            1.0f32,
+            -1.0,
+            3.5e-3,
+            -7.25e8,
+            f32::MIN_POSITIVE,
+            -f32::MIN_POSITIVE,
+            1e-45,
+            -1e-45,
+            f32::MAX,
+            0.0,
+            -0.0,
+        ] {
+            if x != -1e-45 {
+                assert_eq!(ulp_step(x, 1).to_bits(), x.next_up().to_bits(), "{x:e} up");
+            }
+            assert_eq!(
+                ulp_step(x, -1).to_bits(),
+                x.next_down().to_bits(),
+                "{x:e} down"
+            );
+            assert_eq!(ulp_step(x, 0), x);
+        }
+        // The one difference: from −min up, +0 where next_up gives −0.
+        assert_eq!(ulp_step(-1e-45, 1).to_bits(), 0);
+        assert_eq!(ulp_step(f32::INFINITY, 1), f32::INFINITY);
+        assert!(ulp_step(f32::NAN, -1).is_nan());
+    }
 
     #[test]
     fn offset_leaves_the_error_box_on_the_side_of_the_normal() {

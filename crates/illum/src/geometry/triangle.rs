@@ -31,25 +31,21 @@ pub struct RayPrecomp {
 
 impl RayPrecomp {
     pub fn new(ray: &Ray) -> Self {
+        // Without branches (the ray's direction is random): kz is the axis
+        // of the largest |d|, the first of equals.
         let a = ray.d.abs();
-        let kz = if a.x > a.y && a.x > a.z {
-            0
-        } else if a.y > a.z {
-            1
-        } else {
-            2
-        };
-        let mut kx = (kz + 1) % 3;
-        let mut ky = (kx + 1) % 3;
-        // Keep the winding of the sheared triangle: swap if d_kz < 0.
-        if ray.d[kz] < 0.0 {
-            std::mem::swap(&mut kx, &mut ky);
-        }
-        let dz = ray.d[kz];
+        let x_largest = (a.x > a.y) & (a.x > a.z);
+        let y_larger = a.y > a.z;
+        let kz = (!x_largest as usize) * (2 - y_larger as usize);
+        let d = ray.d.to_array();
+        let dz = d[kz];
+        // Keep the winding of the sheared triangle: swap kx, ky if d_kz < 0.
+        let swap = (dz < 0.0) as usize;
+        let (kx, ky) = ((kz + 1 + swap) % 3, (kz + 2 - swap) % 3);
         Self {
             o: ray.o,
             k: [kx, ky, kz],
-            shear: [-(ray.d[kx] / dz), -(ray.d[ky] / dz), 1.0 / dz],
+            shear: [-(d[kx] / dz), -(d[ky] / dz), 1.0 / dz],
         }
     }
 
