@@ -6,9 +6,11 @@
 //! conservative under floating-point rounding (Ize, "Robust BVH Ray
 //! Traversal", JCGT 2013); a NaN from 0 · ∞ (a ray in a slab's plane)
 //! fails every comparison and so never widens the interval. Closest-hit
-//! traversal visits hit children near to far and skips any whose entry
-//! distance lies beyond the closest hit found so far.
+//! traversal descends into the nearest hit child of a node first; the
+//! others wait on the stack, and any whose entry distance lies beyond the
+//! closest hit found by the time it is popped is skipped.
 
+use std::hint::select_unpredictable;
 use std::mem::MaybeUninit;
 
 use super::{Bvh, Hit, Node, WIDTH};
@@ -124,38 +126,14 @@ impl<T: Copy> Stack<T> {
     #[inline(always)]
     fn pop(&mut self) -> Option<T> {
         self.len = self.len.checked_sub(1)?;
-        // SAFETY: slots below `len` have all been written (by `new`, `push`
-        // or `insert_by`), and `len` only shrinks here.
+        // SAFETY: slots below `len` have all been written (by `new` or
+        // `push`), and `len` only shrinks here.
         Some(unsafe { self.items[self.len].assume_init() })
     }
 
     #[inline(always)]
     fn push(&mut self, v: T) {
         self.items[self.len].write(v);
-        self.len += 1;
-    }
-
-    #[inline(always)]
-    fn get(&self, i: usize) -> T {
-        assert!(i < self.len);
-        // SAFETY: i < len, and slots below `len` have been written.
-        unsafe { self.items[i].assume_init() }
-    }
-
-    /// Inserts `v` among the entries from `base` up, keeping those sorted so
-    /// that `before(a, b)` holds for a below b.
-    #[inline(always)]
-    fn insert_by(&mut self, base: usize, v: T, before: impl Fn(&T, &T) -> bool) {
-        let mut j = self.len;
-        while j > base {
-            let below = self.get(j - 1);
-            if before(&below, &v) {
-                break;
-            }
-            self.items[j].write(below);
-            j -= 1;
-        }
-        self.items[j].write(v);
         self.len += 1;
     }
 }
@@ -212,7 +190,10 @@ impl Bvh {
         let mut t_max = t_max;
         let mut closest = None;
         let mut stack = Stack::new(Entry { target: 0, t: 0.0 });
-        while let Some(e) = stack.pop() {
+        // The entry visited next: the nearest hit child of the last node
+        // visited, else the top of the stack.
+        let mut next = stack.pop();
+        while let Some(e) = next.take().or_else(|| stack.pop()) {
             if e.t >= t_max {
                 continue;
             }
@@ -228,17 +209,27 @@ impl Bvh {
             }
             let node = &self.nodes[index];
             let (t, mut hit) = hits(&rb, node, t_max);
-            // Keep the hit children sorted far to near, so the nearest pops first.
-            let base = stack.len;
+            if hit == 0 {
+                continue;
+            }
+            // Descend into the nearest hit child and push the others
+            // unsorted: whichever of them lies beyond the closest hit
+            // found by then is skipped when it is popped. The choice is a
+            // select, not a branch (the distances are random).
+            let entry = |i: usize| Entry {
+                target: node.child[i] << 4 | node.count[i],
+                t: t[i],
+            };
+            let mut nearest = hit.trailing_zeros() as usize;
+            hit &= hit - 1;
             while hit != 0 {
                 let i = hit.trailing_zeros() as usize;
                 hit &= hit - 1;
-                let entry = Entry {
-                    target: node.child[i] << 4 | node.count[i],
-                    t: t[i],
-                };
-                stack.insert_by(base, entry, |below, new| below.t >= new.t);
+                let nearer = t[i] < t[nearest];
+                stack.push(entry(select_unpredictable(nearer, nearest, i)));
+                nearest = select_unpredictable(nearer, i, nearest);
             }
+            next = Some(entry(nearest));
         }
         closest
     }
