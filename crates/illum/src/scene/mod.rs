@@ -180,6 +180,12 @@ pub struct Scene {
     /// The environment light, if any (an index into `lights`).
     pub environment: Option<u32>,
     pub bvh: Bvh,
+    /// The unit face normals of the mesh objects' triangles, object after
+    /// object, and where each object's begin: computed once, not at every
+    /// hit (where their square root and division would lie on the path's
+    /// chain of dependent work).
+    face_normals: Vec<Vec3>,
+    first_face: Vec<u32>,
 }
 
 /// The built-in default scene, shown by `illum render` without a file.
@@ -306,6 +312,17 @@ impl Scene {
             }
         }
         let bvh = Bvh::build(prims);
+        let mut face_normals = Vec::new();
+        let first_face = objects
+            .iter()
+            .map(|obj| {
+                let first = face_normals.len() as u32;
+                if let Geometry::Mesh(m) = &obj.geometry {
+                    face_normals.extend((0..m.triangle_count()).map(|i| m.face_normal(i)));
+                }
+                first
+            })
+            .collect();
         let emitters = objects
             .iter()
             .map(|obj| {
@@ -348,6 +365,8 @@ impl Scene {
             emitters,
             environment,
             bvh,
+            face_normals,
+            first_face,
         }
     }
 
@@ -364,7 +383,7 @@ impl Scene {
                 let [b0, b1, b2] = hit.b;
                 let p = b0 * p0 + b1 * p1 + b2 * p2;
                 let p_error = gamma(7) * ((b0 * p0).abs() + (b1 * p1).abs() + (b2 * p2).abs());
-                let ng = m.face_normal(i);
+                let ng = self.face_normals[self.first_face[hit.geometry as usize] as usize + i];
                 let ns = m.shading_normal(i, hit.b, ng);
                 (p, p_error, ng, if ns.dot(ng) < 0.0 { -ns } else { ns })
             }
