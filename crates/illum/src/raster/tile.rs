@@ -350,13 +350,15 @@ impl TileRaster {
         let lane_f = F8::from_fn(|k| k as f32);
         let lane_depth = lane_f * F8::splat(depth_x);
         let row_len = self.width as usize;
-        let row_y = e.map(|(_, b, ..)| b * SUBPIXEL);
+        // The lanes of a row's first group, stepped from row to row (the
+        // same wrapping 32-bit sums).
+        let row_y = e.map(|(_, b, ..)| I8::splat((b * SUBPIXEL) as i32));
+        let mut row_w = [0, 1, 2].map(|k| I8::splat(w0[k] as i32).wrapping_add(lane_x[k]));
         for j in 0..height {
             let sy = sy0 + j as i64 * SUBPIXEL;
-            let mut w = lane_x;
+            let mut w = row_w;
             for k in 0..3 {
-                let row = (w0[k] + row_y[k] * j as i64) as i32;
-                w[k] = I8::splat(row).wrapping_add(lane_x[k]);
+                row_w[k] = row_w[k].wrapping_add(row_y[k]);
             }
             let depth_row = (d_x * sx0 as f64 + d_y * sy as f64 + d_c) as f32;
             let at = first + j * row_len;
