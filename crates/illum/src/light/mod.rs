@@ -42,6 +42,20 @@ pub struct LightSample {
     pub pdf: f32,
 }
 
+impl LightSample {
+    /// The sample of a light at a point: towards `wi`, `distance` away,
+    /// delivering the irradiance I · k from a source of intensity I with
+    /// the falloff k (1/d² and the spot profile), if k > 0 (lit).
+    pub(crate) fn delta(wi: V3<f32>, distance: f32, intensity: Spectrum, k: f32) -> Option<Self> {
+        (k > 0.0).then(|| Self {
+            wi: wi.into(),
+            distance,
+            value: intensity * k,
+            pdf: 1.0,
+        })
+    }
+}
+
 /// Where a ray from a shaded point in direction wi ended on a light.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Reached {

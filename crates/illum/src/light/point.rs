@@ -50,12 +50,7 @@ impl PointLight {
 impl Light for PointLight {
     fn sample_li(&self, p: Vec3, _u: Vec2) -> Option<LightSample> {
         let (wi, d, k) = self.incident(V3::from(p));
-        (k > 0.0).then(|| LightSample {
-            wi: wi.into(),
-            distance: d,
-            value: self.intensity * k,
-            pdf: 1.0,
-        })
+        LightSample::delta(wi, d, self.intensity, k)
     }
 
     fn power(&self) -> Spectrum {
