@@ -41,8 +41,9 @@ pub struct TileRaster {
 }
 
 /// The most samples a triangle's box may hold for the early depth test
-/// ([`TileRaster::hidden`]).
-const EARLY_Z: usize = 8;
+/// ([`TileRaster::hidden`]), which reads each row's samples as one group
+/// of [`LANES`]: a row of the box fits in it.
+const EARLY_Z: usize = LANES;
 
 /// The number under which a tile keeps a triangle.
 pub type TriangleId = u32;
