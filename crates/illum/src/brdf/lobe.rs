@@ -10,7 +10,7 @@ use std::f32::consts::{FRAC_1_PI, TAU};
 
 use glam::{Vec2, Vec3};
 
-use crate::geometry::Frame;
+use crate::geometry::{Frame, unit_circle};
 
 /// R: `w` mirrored about the normal N = z.
 pub fn reflect(w: Vec3) -> Vec3 {
@@ -25,8 +25,8 @@ pub fn reflect_about(w: Vec3, n: Vec3) -> Vec3 {
 /// A direction with density cos θ / π over the upper hemisphere.
 pub fn cosine_hemisphere(u: Vec2) -> Vec3 {
     let r = u.x.sqrt();
-    let phi = TAU * u.y;
-    Vec3::new(r * phi.cos(), r * phi.sin(), (1.0 - u.x).max(0.0).sqrt())
+    let (cos_phi, sin_phi) = unit_circle(u.y);
+    Vec3::new(r * cos_phi, r * sin_phi, (1.0 - u.x).max(0.0).sqrt())
 }
 
 /// The density of [`cosine_hemisphere`].
@@ -38,8 +38,8 @@ pub fn cosine_hemisphere_pdf(w: Vec3) -> f32 {
 pub fn phong_lobe(axis: Vec3, exponent: f32, u: Vec2) -> Vec3 {
     let cos = u.x.powf(1.0 / (exponent + 1.0));
     let sin = (1.0 - cos * cos).max(0.0).sqrt();
-    let phi = TAU * u.y;
-    Frame::from_normal(axis).to_world(Vec3::new(sin * phi.cos(), sin * phi.sin(), cos))
+    let (cos_phi, sin_phi) = unit_circle(u.y);
+    Frame::from_normal(axis).to_world(Vec3::new(sin * cos_phi, sin * sin_phi, cos))
 }
 
 /// The density of [`phong_lobe`].

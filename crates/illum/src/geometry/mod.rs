@@ -10,6 +10,7 @@ mod ray;
 mod sphere;
 mod transform;
 mod triangle;
+mod warp;
 
 pub use bounds::Bounds3;
 pub use disk::Disk;
@@ -20,5 +21,6 @@ pub use ray::Ray;
 pub use sphere::Sphere;
 pub use transform::Transform;
 pub use triangle::{RayPrecomp, TriangleHit, intersect_triangle};
+pub use warp::{uniform_sphere, unit_circle};
 
 pub use glam::{Mat3, Mat4, Vec2, Vec3};

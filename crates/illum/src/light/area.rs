@@ -19,7 +19,7 @@ use glam::{Vec2, Vec3};
 
 use super::{Light, LightSample, Reached};
 use crate::distribution::Distribution1D;
-use crate::geometry::{Disk, Frame, Sphere};
+use crate::geometry::{Disk, Frame, Sphere, uniform_sphere, unit_circle};
 use crate::radiometry::solid_angle_density_from_area;
 use crate::spectrum::Spectrum;
 
@@ -142,7 +142,7 @@ impl AreaLight {
         let x = u.x * one_minus_cos_max; // 1 − cos θ
         let cos = 1.0 - x;
         let sin2 = (x * (2.0 - x)).max(0.0);
-        let (sin_phi, cos_phi) = (TAU * u.y).sin_cos();
+        let (cos_phi, sin_phi) = unit_circle(u.y);
         let sin = sin2.sqrt();
         let wi = Frame::from_normal(to / dc).to_world(Vec3::new(sin * cos_phi, sin * sin_phi, cos));
         // The nearer intersection along wi: d = d_c cos θ − √(r² − d_c² sin² θ).
@@ -154,14 +154,6 @@ impl AreaLight {
             pdf: 1.0 / (TAU * one_minus_cos_max),
         })
     }
-}
-
-/// A uniform direction on the unit sphere.
-fn uniform_sphere(u: Vec2) -> Vec3 {
-    let z = 1.0 - 2.0 * u.x;
-    let r = (1.0 - z * z).max(0.0).sqrt();
-    let (s, c) = (TAU * u.y).sin_cos();
-    Vec3::new(r * c, r * s, z)
 }
 
 impl Light for AreaLight {

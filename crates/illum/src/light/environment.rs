@@ -21,6 +21,7 @@ use glam::{Vec2, Vec3};
 use super::{Light, LightSample, Reached};
 use crate::distribution::Distribution2D;
 use crate::film::Image;
+use crate::geometry::uniform_sphere;
 use crate::spectrum::{Illuminant, Rgb, SampledWavelengths, Spectrum};
 
 /// An equirectangular radiance map with its sampling distribution.
@@ -137,12 +138,7 @@ impl EnvironmentLight {
 impl Light for EnvironmentLight {
     fn sample_li(&self, _p: Vec3, u: Vec2) -> Option<LightSample> {
         let (wi, pdf) = match &self.map {
-            None => {
-                let z = 1.0 - 2.0 * u.x;
-                let r = (1.0 - z * z).max(0.0).sqrt();
-                let (s, c) = (TAU * u.y).sin_cos();
-                (Vec3::new(r * c, r * s, z), 1.0 / (4.0 * PI))
-            }
+            None => (uniform_sphere(u), 1.0 / (4.0 * PI)),
             Some(m) => {
                 let (uv, pdf_uv) = m.distribution.sample(u);
                 let (wi, sin) = uv_to_direction(uv);
