@@ -1,6 +1,6 @@
 use glam::Vec3;
 
-use super::{Bounds3, Frame, Ray};
+use super::{Bounds3, Frame, Ray, unit_circle};
 
 /// A flat disk: the points x with (x − c)·n = 0 and |x − c| ≤ r. Its front
 /// side is the one its unit normal n points to.
@@ -33,10 +33,11 @@ impl Disk {
         std::f32::consts::PI * self.radius * self.radius
     }
 
-    /// The point at polar coordinates (ρ, φ) in the disk's own frame.
-    pub fn point(&self, rho: f32, phi: f32) -> Vec3 {
+    /// The point at polar coordinates (ρ, φ = 2π · `turn`) in the disk's
+    /// own frame.
+    pub fn point(&self, rho: f32, turn: f32) -> Vec3 {
         let frame = Frame::from_normal(self.normal);
-        let (s, c) = phi.sin_cos();
+        let (c, s) = unit_circle(turn);
         self.center + frame.to_world(Vec3::new(rho * c, rho * s, 0.0))
     }
 
@@ -87,7 +88,7 @@ mod tests {
                 < 1e-5
         );
         for k in 0..16 {
-            let p = d.point(2.0, k as f32);
+            let p = d.point(2.0, k as f32 / 16.0);
             assert!((p - d.center).dot(n).abs() < 1e-5);
             assert!(((p - d.center).length() - 2.0).abs() < 1e-5);
             assert!(b.min.cmple(p + 1e-5).all() && b.max.cmpge(p - 1e-5).all());

@@ -1,7 +1,8 @@
 //! Uniform numbers to points of the unit circle and the unit sphere.
 //!
 //! [`unit_circle`]: the point at a fraction u of a turn, (cos 2πu, sin 2πu),
-//! which every sampling routine that draws an azimuth φ = 2πu needs. The turn is cut into octants: u = (k + f)/8 with k ∈ {0, …, 7} and
+//! which every sampling routine that draws an azimuth φ = 2πu needs. The
+//! turn is cut into octants: u = (k + f)/8 with k ∈ {0, …, 7} and
 //! f ∈ [0, 1). In octant k the angle left, θ = f·π/4 (or (1 − f)·π/4 in
 //! the odd octants, which are mirror images), lies in [0, π/4], where the
 //! Taylor series of sin θ to θ⁹ and of cos θ to θ¹⁰ are within 2·10⁻⁹ of

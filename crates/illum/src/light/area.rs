@@ -116,7 +116,7 @@ impl AreaLight {
                 }
             }
             Emitter::Disk(d) => AreaPoint {
-                y: d.point(d.radius * u.x.sqrt(), TAU * u.y),
+                y: d.point(d.radius * u.x.sqrt(), u.y),
                 n: d.normal,
                 pdf_area: 1.0 / d.area(),
             },

@@ -21,7 +21,7 @@ use glam::{Vec2, Vec3};
 use super::{Light, LightSample, Reached};
 use crate::distribution::Distribution2D;
 use crate::film::Image;
-use crate::geometry::uniform_sphere;
+use crate::geometry::{uniform_sphere, unit_circle};
 use crate::spectrum::{Illuminant, Rgb, SampledWavelengths, Spectrum};
 
 /// An equirectangular radiance map with its sampling distribution.
@@ -96,7 +96,7 @@ pub fn direction_to_uv(w: Vec3) -> Vec2 {
 /// The unit direction of map coordinates, and sin θ.
 pub fn uv_to_direction(uv: Vec2) -> (Vec3, f32) {
     let (sin_t, cos_t) = (PI * uv.y).sin_cos();
-    let (sin_p, cos_p) = (TAU * uv.x).sin_cos();
+    let (cos_p, sin_p) = unit_circle(uv.x);
     (Vec3::new(sin_t * sin_p, cos_t, -sin_t * cos_p), sin_t)
 }
 

@@ -257,8 +257,7 @@ fn sphere(sp: &Sphere, rings: u32, segments: u32) -> Mesh {
 fn disk(d: &Disk, segments: u32) -> Mesh {
     let s = segments.max(3);
     let mut positions = vec![d.center];
-    positions
-        .extend((0..s).map(|k| d.point(d.radius, std::f32::consts::TAU * k as f32 / s as f32)));
+    positions.extend((0..s).map(|k| d.point(d.radius, k as f32 / s as f32)));
     let mut indices: Vec<[u32; 3]> = (0..s).map(|k| [0, 1 + k, 1 + (k + 1) % s]).collect();
     // Wind the fan so that its face normal is the disk's.
     let [p0, p1, p2] = [positions[0], positions[1], positions[2]];
