@@ -21,7 +21,11 @@ pub fn unit_circle(u: f32) -> (f32, f32) {
     // `as` saturates: a u outside [0, 1) (or NaN) lands in octant 0 or 7.
     let k = (x as u32).min(7);
     let f = x - k as f32;
-    let theta = FRAC_PI_4 * if k & 1 == 1 { 1.0 - f } else { f };
+    // The octant is random, so it is applied with bit operations, not
+    // branches (the compiler turns float selects into jumps): in the odd
+    // octants θ = (1 − f)·π/4 = (1 + (−f))·π/4, exactly.
+    let odd = k & 1;
+    let theta = FRAC_PI_4 * (odd as f32 + flip_sign(f, odd));
     let t2 = theta * theta;
     let sin = theta
         * (1.0
@@ -33,15 +37,21 @@ pub fn unit_circle(u: f32) -> (f32, f32) {
                 + t2 * (-1.0 / 720.0 + t2 * (1.0 / 40_320.0 + t2 * (-1.0 / 3_628_800.0)))));
     // Octants 1, 2, 5, 6 measure θ from the y axis; 2–5 lie left of it,
     // 4–7 below the x axis.
-    let (c, s) = if matches!(k, 1 | 2 | 5 | 6) {
-        (sin, cos)
-    } else {
-        (cos, sin)
-    };
+    let swap = (((k + 1) >> 1) & 1).wrapping_neg();
+    let (c, s) = (
+        f32::from_bits((sin.to_bits() & swap) | (cos.to_bits() & !swap)),
+        f32::from_bits((cos.to_bits() & swap) | (sin.to_bits() & !swap)),
+    );
     (
-        if (2..=5).contains(&k) { -c } else { c },
-        if k >= 4 { -s } else { s },
+        flip_sign(c, !((k + 6) >> 2) & 1),
+        flip_sign(s, (k >> 2) & 1),
     )
+}
+
+/// −x if `bit` is 1, x if it is 0.
+#[inline(always)]
+fn flip_sign(x: f32, bit: u32) -> f32 {
+    f32::from_bits(x.to_bits() ^ (bit << 31))
 }
 
 /// A direction uniform over the unit sphere (density 1/(4π)):
