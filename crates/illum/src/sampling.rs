@@ -102,30 +102,30 @@ pub fn multi_jitter(s: u32, count: u32, p: u32) -> Vec2 {
 pub const ONE_MINUS_EPSILON: f32 = 1.0 - f32::EPSILON / 2.0;
 
 /// The first two dimensions of the Sobol sequence, a (0, 2)-sequence in
-/// base 2, as 32-bit fractions: dimension 0 is the van der Corput radical
-/// inverse (the bits of i reversed), dimension 1 has the generator matrix
-/// of Sobol's second dimension (all direction numbers m_k = 1). Each block
-/// of 2^m consecutive points is a (0, m, 2)-net: every elementary interval
-/// of area 2^−m holds exactly one point.
-pub fn sobol_2d(i: u32) -> (u32, u32) {
-    let mut y = 0u32;
-    let (mut v, mut bits) = (1u32 << 31, i);
-    while bits != 0 {
-        if bits & 1 != 0 {
-            y ^= v;
-        }
-        bits >>= 1;
-        v ^= v >> 1;
+/// base 2, as 32-bit fractions with their bits reversed (the order the
+/// Owen scramble works in): dimension 0 is the van der Corput radical
+/// inverse, so reversed it is i itself; dimension 1 has the generator
+/// matrix of Sobol's second dimension (all direction numbers m_k = 1), whose
+/// columns reversed are r_0 = 1, r_(k+1) = r_k ⊕ (r_k ≪ 1). `bits` is how
+/// many low bits of i may be set (a fixed count, so that the loop's exit is
+/// predictable). Each block of 2^m consecutive points is a (0, m, 2)-net:
+/// every elementary interval of area 2^−m holds exactly one point.
+pub fn sobol_2d_reversed(i: u32, bits: u32) -> (u32, u32) {
+    let (mut y, mut r) = (0u32, 1u32);
+    for k in 0..bits {
+        y ^= r & ((i >> k) & 1).wrapping_neg();
+        r ^= r << 1;
     }
-    (i.reverse_bits(), y)
+    (i, y)
 }
 
-/// A nested uniform (Owen) scramble of a 32-bit fraction, by hashing: each
-/// bit is flipped depending on the bits above it and the seed (the
-/// Laine–Karras construction in reversed bit order, as in pbrt-v4), so the
-/// net structure survives and the points become randomized.
-pub fn owen_scramble(v: u32, seed: u32) -> u32 {
-    let mut v = v.reverse_bits();
+/// A nested uniform (Owen) scramble of a 32-bit fraction given with its
+/// bits reversed, by hashing: each bit is flipped depending on the bits
+/// above it and the seed (the Laine–Karras construction in reversed bit
+/// order, as in pbrt-v4), so the net structure survives and the points
+/// become randomized. Returns the scrambled fraction in normal bit order.
+pub fn owen_scramble(reversed: u32, seed: u32) -> u32 {
+    let mut v = reversed;
     v ^= v.wrapping_mul(0x3d20_adea);
     v = v.wrapping_add(seed);
     v = v.wrapping_mul((seed >> 16) | 1);
@@ -222,7 +222,8 @@ impl PixelSampler {
         let h = mix64(self.pattern ^ self.dimension.wrapping_mul(GOLDEN));
         self.dimension += 2;
         let index = permute(self.sample, self.count, h as u32);
-        let (x, y) = sobol_2d(index);
+        let bits = u32::BITS - self.count.saturating_sub(1).leading_zeros();
+        let (x, y) = sobol_2d_reversed(index, bits);
         Vec2::new(
             fraction(owen_scramble(x, (h >> 32) as u32)),
             fraction(owen_scramble(y, (h >> 16) as u32 ^ 0x9E37_79B9)),
@@ -321,9 +322,9 @@ mod tests {
         for seed in [None, Some(7u32), Some(0xDEAD_BEEF)] {
             let pts: Vec<(u32, u32)> = (0..1u32 << m)
                 .map(|i| {
-                    let (x, y) = sobol_2d(i);
+                    let (x, y) = sobol_2d_reversed(i, m);
                     match seed {
-                        None => (x, y),
+                        None => (x.reverse_bits(), y.reverse_bits()),
                         Some(s) => (owen_scramble(x, s), owen_scramble(y, s ^ 0x1234_5678)),
                     }
                 })
