@@ -177,9 +177,9 @@ pub fn render_progressive(
         films
             .par_iter_mut()
             .zip(&tiles)
-            // One tile per job: rayon otherwise runs runs of tiles as one
-            // unstealable piece, and a thread may idle at the end of a
-            // pass while the other finishes a run.
+            // One tile per job: rayon would otherwise give a thread runs of
+            // up to 16 tiles as single pieces the other cannot steal, and
+            // at the end of a pass one thread would wait for the other.
             .with_max_len(1)
             .for_each(|((tile, rays), &(x0, y0))| {
                 if stop.now(start) {
