@@ -14,6 +14,7 @@
 # Usage: scripts/build-pgo.sh
 # Needs: `rustup component add llvm-tools` once. The builds take the flags
 # of .cargo/config.toml (x86-64-v3 on x86-64), or RUSTFLAGS if it is set.
+# The path of the checkout must not contain a single quote.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 host=$(rustc -vV | sed -n 's/^host: //p')
@@ -22,25 +23,25 @@ if [ ! -x "$profdata" ]; then
     echo "build-pgo.sh: no llvm-profdata at $profdata; run 'rustup component add llvm-tools' first" >&2
     exit 2
 fi
-# RUSTFLAGS, when set, replaces the config's flags (as it does for cargo).
-if [ -n "${RUSTFLAGS+set}" ]; then
-    base=$RUSTFLAGS
-elif [ "$(uname -m)" = x86_64 ]; then
-    base="-C target-cpu=x86-64-v3"
-else
-    base=""
-fi
-flags() { # extra flag -> CARGO_ENCODED_RUSTFLAGS (paths may hold spaces)
-    local out="" f
-    for f in $base; do out+="$f"$'\x1f'; done
-    printf '%s' "$out$1"
+# Builds illum-cli into target dir $2 with the extra rustc flag $1, on top
+# of .cargo/config.toml's flags (every matching `target.<cfg>.rustflags` is
+# joined), or of RUSTFLAGS if it is set (which replaces them, as for cargo).
+build() {
+    if [ -n "${RUSTFLAGS+set}" ]; then
+        local encoded="" f
+        for f in $RUSTFLAGS; do encoded+="$f"$'\x1f'; done
+        CARGO_ENCODED_RUSTFLAGS="$encoded$1" \
+            cargo build --release --quiet -p illum-cli --target-dir "$2"
+    else
+        cargo build --release --quiet -p illum-cli --target-dir "$2" \
+            --config "target.'cfg(all())'.rustflags = ['$1']"
+    fi
 }
 data="$PWD/target/pgo-data"
 rm -rf "$data"
 
 echo "1/4 instrumented build (target/pgo-generate)" >&2
-CARGO_ENCODED_RUSTFLAGS=$(flags "-Cprofile-generate=$data") \
-    cargo build --release --quiet -p illum-cli --target-dir target/pgo-generate
+build "-Cprofile-generate=$data" target/pgo-generate
 
 echo "2/4 training run" >&2
 out=$(mktemp -d)
@@ -57,6 +58,5 @@ echo "3/4 merging the profiles" >&2
 "$profdata" merge -o "$data/merged.profdata" "$data"
 
 echo "4/4 optimized build (target/pgo)" >&2
-CARGO_ENCODED_RUSTFLAGS=$(flags "-Cprofile-use=$data/merged.profdata") \
-    cargo build --release --quiet -p illum-cli --target-dir target/pgo
+build "-Cprofile-use=$data/merged.profdata" target/pgo
 echo "target/pgo/release/illum"
