@@ -38,8 +38,9 @@ pub struct Args {
     /// RGB (overrides [render] spectral).
     #[arg(long)]
     spectral: bool,
-    /// Renderer: direct (ray traced local illumination) or raster (the
-    /// software rasterizer) (overrides [render] renderer).
+    /// Renderer: direct (ray traced local illumination), path (the path
+    /// tracer: global illumination) or raster (the software rasterizer)
+    /// (overrides [render] renderer).
     #[arg(long, value_name = "NAME")]
     renderer: Option<String>,
     /// Render only part I of N (0 ≤ I < N; bands of whole tile rows, top to
