@@ -15,7 +15,7 @@ use crate::scene::{RendererKind, Scene};
 use crate::shade::{RayCount, Shading};
 use crate::spectral::SpectralScene;
 use crate::spectrum::{SampledWavelengths, estimate};
-use crate::trace::direct;
+use crate::trace::{direct, path_lanes};
 
 /// Tile side in pixels.
 pub const TILE: u32 = 32;
@@ -236,6 +236,22 @@ fn render_tile(
     samples: std::ops::Range<u32>,
     tile: &mut Film,
 ) -> (u64, u64) {
+    if scene.settings.renderer == RendererKind::Path
+        && path_lanes::covers(scene, scene.settings.spectral)
+    {
+        return render_tile_in_lanes(scene, x0, y0, samples, tile);
+    }
+    render_tile_one_by_one(scene, x0, y0, samples, tile)
+}
+
+/// [`render_tile`] one camera sample after the other.
+fn render_tile_one_by_one(
+    scene: &Scene,
+    x0: u32,
+    y0: u32,
+    samples: std::ops::Range<u32>,
+    tile: &mut Film,
+) -> (u64, u64) {
     let spp = scene.settings.spp;
     let seed = scene.settings.seed;
     let width = scene.camera.width as u64;
@@ -269,9 +285,56 @@ fn render_tile(
     (rays.0, taken)
 }
 
+/// [`render_tile`] by the path tracer in lanes (which computes each camera
+/// sample's radiance as the path tracer one by one does): the same samples,
+/// drawn and added to the film in the same order, so the same bits.
+fn render_tile_in_lanes(
+    scene: &Scene,
+    x0: u32,
+    y0: u32,
+    samples: std::ops::Range<u32>,
+    tile: &mut Film,
+) -> (u64, u64) {
+    let spp = scene.settings.spp;
+    let width = scene.camera.width as u64;
+    // The camera samples of the tile in order: (pixel in the tile, sample).
+    let mut jobs = Vec::new();
+    for ty in 0..tile.height {
+        for tx in 0..tile.width {
+            let first = samples.start.max(tile.taken(tx, ty));
+            jobs.extend((first..samples.end).map(|s| (tx, ty, s)));
+        }
+    }
+    let start = |job: usize| {
+        let (tx, ty, s) = jobs[job];
+        let (x, y) = (x0 + tx, y0 + ty);
+        let pixel = y as u64 * width + x as u64;
+        let sampler =
+            PixelSampler::new(scene.settings.seed, pixel, s, spp).with_kind(scene.settings.sampler);
+        let film_point = Vec2::new(x as f32, y as f32) + sampler.pixel_offset();
+        (scene.camera.ray(film_point), sampler)
+    };
+    let mut l = vec![crate::spectrum::Spectrum::BLACK; jobs.len()];
+    let mut rays = RayCount::default();
+    let shading = Shading::of(scene);
+    path_lanes::render_jobs(
+        scene,
+        &shading,
+        jobs.len(),
+        start,
+        |job, v| l[job] = v,
+        &mut rays,
+    );
+    for (&(tx, ty, _), l) in jobs.iter().zip(l) {
+        tile.add_sample(tx, ty, l);
+    }
+    (rays.0, jobs.len() as u64)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sampling::SamplerKind;
     use crate::scene::default_scene;
 
     fn render_with_threads(scene: &Scene, threads: usize) -> Film {
@@ -308,6 +371,40 @@ mod tests {
             .map(|p| p.max_component())
             .fold(0.0, f32::max);
         assert!(max > 0.2, "{max}");
+    }
+
+    #[test]
+    fn the_path_tracer_in_lanes_fills_a_tile_with_the_bits_of_the_one_by_one_path_tracer() {
+        let mut scene = crate::scene::load(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../scenes/cornell-box.toml"
+        )))
+        .unwrap();
+        assert!(path_lanes::covers(&scene, false));
+        scene.settings.renderer = RendererKind::Path;
+        scene.camera = scene.camera.with_resolution(40, 40).unwrap();
+        scene.settings.spp = 3;
+        // Russian roulette from the second segment on, to end paths early
+        // and often; and both samplers.
+        scene.settings.rr_depth = 2;
+        for kind in [SamplerKind::Independent, SamplerKind::Sobol] {
+            scene.settings.sampler = kind;
+            let (mut lanes, mut one) = (Film::new(24, 16), Film::new(24, 16));
+            // Two passes, the second over a tile that has samples already.
+            for samples in [0..1, 0..3] {
+                let a = render_tile_in_lanes(&scene, 8, 16, samples.clone(), &mut lanes);
+                let b = render_tile_one_by_one(&scene, 8, 16, samples, &mut one);
+                assert_eq!(a, b, "rays and samples");
+            }
+            let bits = |f: &Film| {
+                f.pixels()
+                    .iter()
+                    .flat_map(|p| p.to_array().map(f32::to_bits))
+                    .collect::<Vec<_>>()
+            };
+            assert_eq!(bits(&lanes), bits(&one), "{kind:?}");
+            assert_eq!(lanes.sample_count(), 24 * 16 * 3);
+        }
     }
 
     #[test]

@@ -7,6 +7,7 @@
 pub mod bvh;
 pub mod direct;
 pub mod path;
+pub mod path_lanes;
 
 #[cfg(test)]
 mod area_light_tests;

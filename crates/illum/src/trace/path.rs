@@ -18,11 +18,13 @@
 //! the camera sees emitting, 2 adds direct lighting, each more one bounce.
 //! The ambient term is not used: interreflection replaces it.
 
+use glam::Vec3;
+
 use crate::brdf::Brdf;
 use crate::geometry::Ray;
 use crate::light::{Light, Reached};
 use crate::sampling::PixelSampler;
-use crate::scene::Scene;
+use crate::scene::{Interaction, Scene};
 use crate::shade::{RayCount, Shading, Surface, direct_lighting, environment, power_heuristic};
 use crate::spectrum::Spectrum;
 
@@ -61,16 +63,7 @@ pub fn radiance(
         let material = &shading.materials[it.material as usize];
         let front = it.ng.dot(wo) > 0.0;
         if front && !material.emission.is_black() {
-            let w = match (previous, scene.emitters[it.object as usize]) {
-                (Some((p, pdf)), Some(j)) => {
-                    let reached = Reached::Surface {
-                        point: it.p,
-                        normal: it.ng,
-                    };
-                    power_heuristic(pdf, shading.lights[j as usize].pdf_li(p, wi, reached))
-                }
-                _ => 1.0,
-            };
+            let w = emission_weight(scene, shading, &it, wi, previous);
             l += beta * material.emission * w;
         }
         if depth == settings.max_depth || (!front && !material.two_sided) {
@@ -100,4 +93,26 @@ pub fn radiance(
         ray = surface.spawn(next);
     }
     l
+}
+
+/// The MIS weight of the emission a path finds at `it` along `wi`, against
+/// light sampling at the vertex `previous` (its point and the density of
+/// the BRDF sample that left it; None: the camera or a delta bounce).
+pub(super) fn emission_weight(
+    scene: &Scene,
+    shading: &Shading,
+    it: &Interaction,
+    wi: Vec3,
+    previous: Option<(Vec3, f32)>,
+) -> f32 {
+    match (previous, scene.emitters[it.object as usize]) {
+        (Some((p, pdf)), Some(j)) => {
+            let reached = Reached::Surface {
+                point: it.p,
+                normal: it.ng,
+            };
+            power_heuristic(pdf, shading.lights[j as usize].pdf_li(p, wi, reached))
+        }
+        _ => 1.0,
+    }
 }

@@ -210,3 +210,73 @@ fn the_sobol_sampler_converges_to_the_same_furnace() {
     }));
     assert_within(got.result(), 2.5, "Sobol furnace");
 }
+
+/// The path tracer in lanes gives each of `n` paths from `eye` the bits
+/// the one-by-one path tracer gives it.
+fn assert_lanes_match(s: &Scene, eye: Vec3, n: usize) {
+    assert!(super::path_lanes::covers(s, false));
+    let shading = Shading::of(s);
+    let start = |i: usize| {
+        let mut rng = Rng::new(i as u64);
+        let ray = Ray::new(eye, rng.unit_vector());
+        (ray, PixelSampler::new(3, i as u64, 0, 1))
+    };
+    let mut lanes = vec![None; n];
+    let mut lane_rays = RayCount::default();
+    super::path_lanes::render_jobs(
+        s,
+        &shading,
+        n,
+        start,
+        |i, l| lanes[i] = Some(l),
+        &mut lane_rays,
+    );
+    let mut rays = RayCount::default();
+    for (i, got) in lanes.into_iter().enumerate() {
+        let (ray, mut sampler) = start(i);
+        let want = super::path::radiance(s, &shading, &ray, &mut sampler, &mut rays);
+        let got = got.expect("every path handed in");
+        assert_eq!(
+            got.to_array().map(f32::to_bits),
+            want.to_array().map(f32::to_bits),
+            "path {i}: {got:?} vs {want:?}"
+        );
+    }
+    assert_eq!(lane_rays, rays);
+}
+
+#[test]
+fn the_path_tracer_in_lanes_gives_every_furnace_path_the_same_bits() {
+    // Emission found after BRDF samples (MIS against the light's triangles),
+    // light samples, the end at max_depth and Russian roulette from the
+    // first bounce.
+    for (k, rr) in [(1, 1000), (5, 1000), (1024, 1)] {
+        assert_lanes_match(&furnace(0.6, k, rr), Vec3::ZERO, 500);
+    }
+}
+
+#[test]
+fn the_path_tracer_in_lanes_covers_lambert_scenes_with_triangle_lights_only() {
+    let text = |model: &str, light: &str| {
+        format!(
+            "[camera]\neye = [0, 2, 4]\nlook_at = [0, 0, 0]\n[render]\nrenderer = \"path\"\n\
+            [[material]]\nname = \"m\"\n{model}\n\
+            [[material]]\nname = \"lamp\"\nmodel = \"lambert\"\nreflectance = 0\nemission = 5\n\
+            {light}\
+            [[shape]]\ntype = \"quad\"\ncorner = [-5, 0, 5]\nu = [10, 0, 0]\nv = [0, 0, -10]\nmaterial = \"m\"\n\
+            [[shape]]\ntype = \"quad\"\ncorner = [-2, 1.5, -1]\nu = [1, 0, 0]\nv = [0, 0, 1]\nmaterial = \"lamp\"\n"
+        )
+    };
+    let lambert = "model = \"lambert\"\nreflectance = 0.7";
+    let s = scene(&text(lambert, ""));
+    assert!(super::path_lanes::covers(&s, false));
+    assert!(!super::path_lanes::covers(&s, true), "spectral");
+    assert_lanes_match(&s, Vec3::new(0.0, 2.0, 4.0), 300);
+    let phong = "model = \"phong\"\ndiffuse = 0.5\nspecular = 0.3\nexponent = 20";
+    assert!(!super::path_lanes::covers(&scene(&text(phong, "")), false));
+    let point = "[[light]]\ntype = \"point\"\nposition = [1, 2, 1]\nintensity = 3\n";
+    assert!(!super::path_lanes::covers(
+        &scene(&text(lambert, point)),
+        false
+    ));
+}
