@@ -236,9 +236,8 @@ fn render_tile(
     samples: std::ops::Range<u32>,
     tile: &mut Film,
 ) -> (u64, u64) {
-    if scene.settings.renderer == RendererKind::Path
-        && path_lanes::covers(scene, scene.settings.spectral)
-    {
+    let path = scene.settings.renderer == RendererKind::Path;
+    if path && !scene.settings.spectral && path_lanes::pays_for(scene) {
         return render_tile_in_lanes(scene, x0, y0, samples, tile);
     }
     render_tile_one_by_one(scene, x0, y0, samples, tile)
@@ -380,7 +379,6 @@ mod tests {
             "/../../scenes/cornell-box.toml"
         )))
         .unwrap();
-        assert!(path_lanes::covers(&scene, false));
         scene.settings.renderer = RendererKind::Path;
         scene.camera = scene.camera.with_resolution(40, 40).unwrap();
         scene.settings.spp = 3;

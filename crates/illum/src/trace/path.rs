@@ -36,63 +36,131 @@ pub fn radiance(
     sampler: &mut PixelSampler,
     rays: &mut RayCount,
 ) -> Spectrum {
-    let settings = &scene.settings;
-    let mut l = Spectrum::BLACK;
-    let mut beta = Spectrum::WHITE;
-    let mut ray = *ray;
-    // Where the last vertex was and the density of the BRDF sample that
-    // left it, when emission found now must be weighted against light
-    // sampling there (None: the camera or a delta bounce).
-    let mut previous: Option<(glam::Vec3, f32)> = None;
-    for depth in 1..=settings.max_depth {
-        rays.0 += 1;
-        let wi = ray.d.normalize();
-        let Some(it) = scene.intersect(&ray, f32::INFINITY) else {
-            if let Some((j, sky)) = environment(scene, shading) {
-                let w = previous.map_or(1.0, |(p, pdf)| {
-                    power_heuristic(
-                        pdf,
-                        shading.lights[j as usize].pdf_li(p, wi, Reached::Infinity),
-                    )
-                });
-                l += beta * sky.radiance(wi) * w;
-            }
+    let mut path = Path::new(*ray);
+    for depth in 1..=scene.settings.max_depth {
+        let Some((it, wo)) = arrive(scene, shading, &mut path, depth, rays) else {
             break;
         };
-        let wo = -wi;
-        let material = &shading.materials[it.material as usize];
-        let front = it.ng.dot(wo) > 0.0;
-        if front && !material.emission.is_black() {
-            let w = emission_weight(scene, shading, &it, wi, previous);
-            l += beta * material.emission * w;
-        }
-        if depth == settings.max_depth || (!front && !material.two_sided) {
-            break; // the end of the path, or a one-sided surface from behind
-        }
-        let surface = Surface::new(shading, &it, wo);
-        let delta = surface.model.is_delta();
-        let (direct, _) = direct_lighting(scene, shading, &surface, 1, !delta, sampler, rays);
-        l += beta * direct;
-        // Continue the path by sampling the BRDF.
-        let Some(s) = surface.model.sample(surface.wo_local, sampler.next_2d()) else {
-            break;
-        };
-        let next = surface.frame.to_world(s.wi);
-        if next.dot(surface.ng) <= 0.0 || s.f.is_black() {
+        if !scatter(scene, shading, &mut path, &it, wo, depth, sampler, rays) {
             break;
         }
-        beta *= s.f * (s.wi.z / s.pdf);
-        previous = (!delta).then_some((it.p, s.pdf));
-        if depth >= settings.rr_depth {
-            let q = beta.max_component().min(0.95);
-            if sampler.next_1d() >= q {
-                break;
-            }
-            beta = beta / q;
-        }
-        ray = surface.spawn(next);
     }
-    l
+    path.l
+}
+
+/// A path between two segments.
+pub(super) struct Path {
+    /// The radiance gathered so far.
+    pub l: Spectrum,
+    /// The throughput β.
+    pub beta: Spectrum,
+    /// The next segment's ray.
+    pub ray: Ray,
+    /// Where the last vertex was and the density of the BRDF sample that
+    /// left it, when emission found now must be weighted against light
+    /// sampling there (None: the camera or a delta bounce).
+    pub previous: Option<(Vec3, f32)>,
+}
+
+impl Path {
+    pub fn new(ray: Ray) -> Self {
+        Self {
+            l: Spectrum::BLACK,
+            beta: Spectrum::WHITE,
+            ray,
+            previous: None,
+        }
+    }
+}
+
+/// Traces segment `depth` of the path and adds the emission (or the
+/// environment's radiance) it finds; returns the surface point and wo there,
+/// unless the path ends: nothing hit, the last segment, or a one-sided
+/// surface seen from behind.
+#[inline(always)]
+pub(super) fn arrive(
+    scene: &Scene,
+    shading: &Shading,
+    path: &mut Path,
+    depth: u32,
+    rays: &mut RayCount,
+) -> Option<(Interaction, Vec3)> {
+    rays.0 += 1;
+    let wi = path.ray.d.normalize();
+    let Some(it) = scene.intersect(&path.ray, f32::INFINITY) else {
+        if let Some((j, sky)) = environment(scene, shading) {
+            let w = path.previous.map_or(1.0, |(p, pdf)| {
+                power_heuristic(
+                    pdf,
+                    shading.lights[j as usize].pdf_li(p, wi, Reached::Infinity),
+                )
+            });
+            path.l += path.beta * sky.radiance(wi) * w;
+        }
+        return None;
+    };
+    let wo = -wi;
+    let material = &shading.materials[it.material as usize];
+    let front = it.ng.dot(wo) > 0.0;
+    if front && !material.emission.is_black() {
+        let w = emission_weight(scene, shading, &it, wi, path.previous);
+        path.l += path.beta * material.emission * w;
+    }
+    // The end of the path, or a one-sided surface from behind.
+    let end = depth == scene.settings.max_depth || (!front && !material.two_sided);
+    (!end).then_some((it, wo))
+}
+
+/// Scatters the path at `it` (seen from wo): next-event estimation, the
+/// BRDF sample that gives the next ray, and from `rr_depth` on Russian
+/// roulette; whether the path goes on.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn scatter(
+    scene: &Scene,
+    shading: &Shading,
+    path: &mut Path,
+    it: &Interaction,
+    wo: Vec3,
+    depth: u32,
+    sampler: &mut PixelSampler,
+    rays: &mut RayCount,
+) -> bool {
+    let surface = Surface::new(shading, it, wo);
+    let delta = surface.model.is_delta();
+    let (direct, _) = direct_lighting(scene, shading, &surface, 1, !delta, sampler, rays);
+    path.l += path.beta * direct;
+    let Some(s) = surface.model.sample(surface.wo_local, sampler.next_2d()) else {
+        return false;
+    };
+    let next = surface.frame.to_world(s.wi);
+    if next.dot(surface.ng) <= 0.0 || s.f.is_black() {
+        return false;
+    }
+    path.beta *= s.f * (s.wi.z / s.pdf);
+    path.previous = (!delta).then_some((it.p, s.pdf));
+    if !survives_roulette(scene, path, depth, sampler) {
+        return false;
+    }
+    path.ray = surface.spawn(next);
+    true
+}
+
+/// Russian roulette from `rr_depth` segments on: the path goes on with
+/// probability q = min(max β, 0.95), β divided by q.
+pub(super) fn survives_roulette(
+    scene: &Scene,
+    path: &mut Path,
+    depth: u32,
+    sampler: &mut PixelSampler,
+) -> bool {
+    if depth >= scene.settings.rr_depth {
+        let q = path.beta.max_component().min(0.95);
+        if sampler.next_1d() >= q {
+            return false;
+        }
+        path.beta = path.beta / q;
+    }
+    true
 }
 
 /// The MIS weight of the emission a path finds at `it` along `wi`, against

@@ -1,26 +1,27 @@
-//! The path tracer eight paths at a time, for the scenes it covers
-//! ([`covers`]: RGB, Lambert materials, triangle area lights, no
-//! environment). It computes what [`super::path::radiance`] computes, the
-//! same operations in the same order, so every path gives the same bits;
-//! but the arithmetic of a vertex — the shading frame, the light sample and
-//! its term f_r L cos θ w / p, the cosine-weighted BRDF sample and the
-//! throughput β — runs in eight-lane loops, one path per lane, which the
-//! compiler turns into vector instructions. What is not arithmetic stays
-//! one path at a time: the rays (closest hit, shadow), the hit records, the
-//! sampler, the emission's MIS weight and Russian roulette. A lane whose
-//! path ends takes the next camera sample, so the lanes stay full.
+//! The path tracer eight paths at a time (RGB renders). It computes what
+//! [`super::path::radiance`] computes, the same operations in the same
+//! order, so every path gives the same bits; but at a Lambert surface the
+//! arithmetic of the vertex — the shading frame, the sample of each area
+//! light made of triangles and its term f_r L cos θ w / p, the
+//! cosine-weighted BRDF sample and the throughput β — runs in eight-lane
+//! loops, one path per lane, which the compiler turns into vector
+//! instructions. Everything else is done one path at a time by the path
+//! tracer's own steps (`path::arrive`, `path::scatter`,
+//! `shade::add_light`): the rays and hit records, the emission found, the
+//! other lights, the other materials, Russian roulette. A lane whose path
+//! ends takes the next camera sample, so the lanes stay full.
 
 use std::f32::consts::FRAC_1_PI;
 
 use glam::{Vec2, Vec3};
 
-use super::path::emission_weight;
+use super::path::{self, arrive, scatter, survives_roulette};
 use crate::brdf::Model;
 use crate::geometry::{Ray, offset_ray_origin, unit_circle};
-use crate::light::{Emitter, Source};
+use crate::light::{AreaLight, Emitter, Source};
 use crate::sampling::PixelSampler;
-use crate::scene::Scene;
-use crate::shade::{RayCount, Shading, power_heuristic};
+use crate::scene::{Interaction, Scene};
+use crate::shade::{RayCount, Shading, Surface, add_light, power_heuristic};
 use crate::spectrum::Spectrum;
 
 /// Paths in flight.
@@ -55,38 +56,39 @@ fn dot(a: &V3, b: &V3, i: usize) -> f32 {
     a.x[i] * b.x[i] + a.y[i] * b.y[i] + a.z[i] * b.z[i]
 }
 
-/// Whether the path tracer in lanes renders `scene` (with `shading`, the
-/// scene's own: RGB): every material Lambert, every light an area light
-/// made of triangles, no environment.
-pub fn covers(scene: &Scene, spectral: bool) -> bool {
-    !spectral
-        && scene.settings.max_depth >= 1
-        && scene.environment.is_none()
-        && scene
-            .materials
-            .iter()
-            .all(|m| matches!(m.model, Model::Lambert(_)))
-        && scene
-            .lights
-            .iter()
-            .all(|l| matches!(l, Source::Area(a) if matches!(*a.shape, Emitter::Triangles { .. })))
+/// Whether the lanes are worth it for `scene`: when every light is an area
+/// light made of triangles, whose samples the lanes compute. Any other
+/// light is sampled one lane at a time, each lane building its shading
+/// frame once more for it, and then the lanes cost more than they save
+/// (docs/benchmarks.md, "Paths in lanes"); the renderer then traces one
+/// path at a time. [`render_jobs`] gives the same bits either way.
+pub fn pays_for(scene: &Scene) -> bool {
+    scene.lights.iter().all(in_lanes)
 }
 
-/// A path in flight in one lane.
-struct Path {
+/// Whether the lanes sample `light` themselves.
+fn in_lanes(light: &Source) -> bool {
+    match light {
+        Source::Area(area) => matches!(*area.shape, Emitter::Triangles { .. }),
+        _ => false,
+    }
+}
+
+/// A path in flight in one lane: its camera sample, its state and the
+/// number of its next segment.
+struct Lane {
     job: usize,
-    ray: Ray,
+    path: path::Path,
     sampler: PixelSampler,
-    l: Spectrum,
-    beta: Spectrum,
-    previous: Option<(Vec3, f32)>,
     depth: u32,
 }
 
-/// The vertex every live lane is at.
+/// The Lambert vertex each live lane is at.
 #[derive(Default)]
 struct Vertices {
     live: [bool; N],
+    /// The hit records, for lights sampled one lane at a time.
+    it: [Option<Interaction>; N],
     p: V3,
     /// Normals turned towards the viewer (as `shade::Surface`).
     ng: V3,
@@ -100,7 +102,7 @@ struct Vertices {
 
 /// Renders camera samples `0..jobs` (`start(job)` gives a sample's camera
 /// ray and sampler) and hands each radiance to `done(job, L)` when its path
-/// ends. [`covers`] must hold for the scene.
+/// ends; `shading` is the scene's own (RGB).
 pub fn render_jobs(
     scene: &Scene,
     shading: &Shading,
@@ -109,99 +111,122 @@ pub fn render_jobs(
     mut done: impl FnMut(usize, Spectrum),
     rays: &mut RayCount,
 ) {
-    let settings = &scene.settings;
-    let mut paths: [Option<Path>; N] = std::array::from_fn(|_| None);
+    if scene.settings.max_depth == 0 {
+        // No segment: path::radiance traces nothing either.
+        (0..jobs).for_each(|job| done(job, Spectrum::BLACK));
+        return;
+    }
+    let lights_in_lanes = shading.lights.iter().all(in_lanes);
+    let mut lanes: [Option<Lane>; N] = std::array::from_fn(|_| None);
     let mut next_job = 0;
     loop {
-        for slot in &mut paths {
+        for slot in &mut lanes {
             if slot.is_none() && next_job < jobs {
                 let (ray, sampler) = start(next_job);
-                *slot = Some(Path {
+                *slot = Some(Lane {
                     job: next_job,
-                    ray,
+                    path: path::Path::new(ray),
                     sampler,
-                    l: Spectrum::BLACK,
-                    beta: Spectrum::WHITE,
-                    previous: None,
                     depth: 1,
                 });
                 next_job += 1;
             }
         }
-        if paths.iter().all(Option::is_none) {
+        if lanes.iter().all(Option::is_none) {
             break;
         }
-        let v = hit(scene, shading, &mut paths, &mut done, rays);
-        let frame = frames(&v);
-        let mut direct = [Spectrum::BLACK; N];
-        for light in shading.lights {
-            let Source::Area(area) = light else {
-                unreachable!("covers: area lights only")
-            };
-            light_sample(scene, area, &v, &frame, &mut paths, &mut direct, rays);
+        let v = arrive_all(scene, shading, &mut lanes, &mut done, rays);
+        if !v.live.iter().any(|&l| l) {
+            continue;
         }
-        for i in 0..N {
-            if let (true, Some(path)) = (v.live[i], &mut paths[i]) {
-                path.l += path.beta * direct[i];
+        let frame = frames(&v);
+        // Next-event estimation at the Lambert vertices, light by light:
+        // area lights of triangles in lanes, the others one lane at a time.
+        let surfaces: [Option<Surface>; N] = if lights_in_lanes {
+            [None; N]
+        } else {
+            std::array::from_fn(|i| {
+                v.it[i]
+                    .as_ref()
+                    .map(|it| Surface::new(shading, it, v.wo.get(i)))
+            })
+        };
+        let mut direct = [Spectrum::BLACK; N];
+        for (j, light) in shading.lights.iter().enumerate() {
+            match light {
+                Source::Area(area) if in_lanes(light) => {
+                    light_sample(scene, area, &v, &frame, &mut lanes, &mut direct, rays);
+                }
+                _ => {
+                    for i in 0..N {
+                        let (Some(surface), Some(lane)) = (&surfaces[i], &mut lanes[i]) else {
+                            continue;
+                        };
+                        let (d, sampler) = (&mut direct[i], &mut lane.sampler);
+                        add_light(d, scene, shading, surface, j, 1, true, sampler, rays);
+                    }
+                }
             }
         }
-        brdf_sample(settings.rr_depth, &v, &frame, &mut paths, &mut done);
+        for i in 0..N {
+            if let (true, Some(lane)) = (v.live[i], &mut lanes[i]) {
+                lane.path.l += lane.path.beta * direct[i];
+            }
+        }
+        brdf_sample(scene, &v, &frame, &mut lanes, &mut done);
     }
 }
 
-/// Traces each lane's ray, adds the emission it finds and ends the paths
-/// that end there; returns the vertices of the others.
-fn hit(
+/// Hands in lane `slot`'s radiance and frees it.
+fn finish(slot: &mut Option<Lane>, done: &mut impl FnMut(usize, Spectrum)) {
+    let lane = slot.take().expect("a live lane");
+    done(lane.job, lane.path.l);
+}
+
+/// Traces each lane's next segment and adds what it finds (`path::arrive`);
+/// a path at a surface other than Lambert is scattered there at once, one
+/// by one (`path::scatter`); returns the Lambert vertices of the others.
+fn arrive_all(
     scene: &Scene,
     shading: &Shading,
-    paths: &mut [Option<Path>; N],
+    lanes: &mut [Option<Lane>; N],
     done: &mut impl FnMut(usize, Spectrum),
     rays: &mut RayCount,
 ) -> Vertices {
     let mut v = Vertices::default();
-    for (i, slot) in paths.iter_mut().enumerate() {
-        let Some(path) = slot else { continue };
-        rays.0 += 1;
-        let wi = path.ray.d.normalize();
-        let it = scene.intersect(&path.ray, f32::INFINITY);
-        let end = match it {
-            None => true, // no environment
-            Some(it) => {
-                let wo = -wi;
-                let material = &shading.materials[it.material as usize];
-                let front = it.ng.dot(wo) > 0.0;
-                if front && !material.emission.is_black() {
-                    let w = emission_weight(scene, shading, &it, wi, path.previous);
-                    path.l += path.beta * material.emission * w;
-                }
-                let end = path.depth == scene.settings.max_depth || (!front && !material.two_sided);
-                if !end {
-                    let (ng, ns) = if it.ng.dot(wo) < 0.0 {
-                        (-it.ng, -it.ns)
-                    } else {
-                        (it.ng, it.ns)
-                    };
-                    let Model::Lambert(lambert) = &material.model else {
-                        unreachable!("covers: Lambert materials only")
-                    };
-                    let rho = lambert.reflectance;
-                    v.live[i] = true;
-                    v.p.set(i, it.p);
-                    v.ng.set(i, ng);
-                    v.ns.set(i, ns);
-                    v.wo.set(i, wo);
-                    v.origin[i] = offset_ray_origin(it.p, it.p_error, ng);
-                    for (c, rho) in [rho.r, rho.g, rho.b].into_iter().enumerate() {
-                        v.f[c][i] = rho * FRAC_1_PI;
-                    }
-                }
-                end
-            }
+    for (i, slot) in lanes.iter_mut().enumerate() {
+        let Some(lane) = slot else { continue };
+        let Some((it, wo)) = arrive(scene, shading, &mut lane.path, lane.depth, rays) else {
+            finish(slot, done);
+            continue;
         };
-        if end {
-            let path = slot.take().expect("a live path");
-            done(path.job, path.l);
+        let material = &shading.materials[it.material as usize];
+        let Model::Lambert(lambert) = &material.model else {
+            let (path, sampler) = (&mut lane.path, &mut lane.sampler);
+            if scatter(scene, shading, path, &it, wo, lane.depth, sampler, rays) {
+                lane.depth += 1;
+            } else {
+                finish(slot, done);
+            }
+            continue;
+        };
+        // As shade::Surface: both normals towards the viewer.
+        let (ng, ns) = if it.ng.dot(wo) < 0.0 {
+            (-it.ng, -it.ns)
+        } else {
+            (it.ng, it.ns)
+        };
+        let rho = lambert.reflectance;
+        v.live[i] = true;
+        v.p.set(i, it.p);
+        v.ng.set(i, ng);
+        v.ns.set(i, ns);
+        v.wo.set(i, wo);
+        v.origin[i] = offset_ray_origin(it.p, it.p_error, ng);
+        for (c, rho) in [rho.r, rho.g, rho.b].into_iter().enumerate() {
+            v.f[c][i] = rho * FRAC_1_PI;
         }
+        v.it[i] = Some(it);
     }
     v
 }
@@ -244,10 +269,10 @@ fn frames(v: &Vertices) -> Frames {
 /// and its term added to `direct`.
 fn light_sample(
     scene: &Scene,
-    light: &crate::light::AreaLight,
+    light: &AreaLight,
     v: &Vertices,
     frame: &Frames,
-    paths: &mut [Option<Path>; N],
+    lanes: &mut [Option<Lane>; N],
     direct: &mut [Spectrum; N],
     rays: &mut RayCount,
 ) {
@@ -258,17 +283,17 @@ fn light_sample(
         area,
     } = &*light.shape
     else {
-        unreachable!("covers: triangle lights only")
+        unreachable!("light_sample takes lights made of triangles")
     };
     // The sample's triangle and the rest of u, one lane at a time.
     let (mut p0, mut e1, mut e2, mut n) =
         (V3::default(), V3::default(), V3::default(), V3::default());
     let (mut ux, mut uy) = ([0.0; N], [0.0; N]);
     for i in 0..N {
-        let (true, Some(path)) = (v.live[i], &mut paths[i]) else {
+        let (true, Some(lane)) = (v.live[i], &mut lanes[i]) else {
             continue;
         };
-        let u: Vec2 = path.sampler.stratified_2d(1).next().expect("one point");
+        let u: Vec2 = lane.sampler.stratified_2d(1).next().expect("one point");
         let (k, _, rest) = by_area.sample_discrete(u.x);
         let [a, b, c] = triangles[k];
         p0.set(i, a);
@@ -333,20 +358,20 @@ fn light_sample(
     }
 }
 
-/// Continues each live path by a cosine-weighted sample of its Lambert
-/// BRDF (as `Lambert::sample` and `path::radiance`), with Russian roulette;
-/// hands in the paths that end.
+/// Continues the path at each Lambert vertex by a cosine-weighted sample
+/// of its BRDF (as `Lambert::sample` and `path::scatter`), then Russian
+/// roulette; hands in the paths that end.
 fn brdf_sample(
-    rr_depth: u32,
+    scene: &Scene,
     v: &Vertices,
     frame: &Frames,
-    paths: &mut [Option<Path>; N],
+    lanes: &mut [Option<Lane>; N],
     done: &mut impl FnMut(usize, Spectrum),
 ) {
     let mut u = [Vec2::ZERO; N];
     for i in 0..N {
-        if let (true, Some(path)) = (v.live[i], &mut paths[i]) {
-            u[i] = path.sampler.next_2d();
+        if let (true, Some(lane)) = (v.live[i], &mut lanes[i]) {
+            u[i] = lane.sampler.next_2d();
         }
     }
     let mut next = V3::default();
@@ -376,30 +401,22 @@ fn brdf_sample(
             & ((z > 0.0) & (p > 0.0))
             & !(below || (f[0] == 0.0 && f[1] == 0.0 && f[2] == 0.0));
     }
-    for (i, slot) in paths.iter_mut().enumerate() {
+    for (i, slot) in lanes.iter_mut().enumerate() {
         if !v.live[i] {
             continue;
         }
-        let path = slot.as_mut().expect("a live path");
-        let mut end = !go[i];
-        if !end {
+        let lane = slot.as_mut().expect("a live lane");
+        let goes_on = go[i] && {
+            let path = &mut lane.path;
             path.beta *= Spectrum::new(scale[0][i], scale[1][i], scale[2][i]);
             path.previous = Some((v.p.get(i), pdf[i]));
-            if path.depth >= rr_depth {
-                let q = path.beta.max_component().min(0.95);
-                if path.sampler.next_1d() >= q {
-                    end = true;
-                } else {
-                    path.beta = path.beta / q;
-                }
-            }
-        }
-        if end {
-            let path = slot.take().expect("a live path");
-            done(path.job, path.l);
+            survives_roulette(scene, path, lane.depth, &mut lane.sampler)
+        };
+        if goes_on {
+            lane.path.ray = Ray::new(v.origin[i], next.get(i));
+            lane.depth += 1;
         } else {
-            path.ray = Ray::new(v.origin[i], next.get(i));
-            path.depth += 1;
+            finish(slot, done);
         }
     }
 }

@@ -214,7 +214,6 @@ fn the_sobol_sampler_converges_to_the_same_furnace() {
 /// The path tracer in lanes gives each of `n` paths from `eye` the bits
 /// the one-by-one path tracer gives it.
 fn assert_lanes_match(s: &Scene, eye: Vec3, n: usize) {
-    assert!(super::path_lanes::covers(s, false));
     let shading = Shading::of(s);
     let start = |i: usize| {
         let mut rng = Rng::new(i as u64);
@@ -256,27 +255,38 @@ fn the_path_tracer_in_lanes_gives_every_furnace_path_the_same_bits() {
 }
 
 #[test]
-fn the_path_tracer_in_lanes_covers_lambert_scenes_with_triangle_lights_only() {
-    let text = |model: &str, light: &str| {
+fn the_path_tracer_in_lanes_gives_the_same_bits_with_every_model_and_light() {
+    // Lambert vertices in lanes, every other material one by one; area
+    // lights of triangles in lanes, the others (point, spot, directional,
+    // a sphere and a disk emitter, the environment) one by one.
+    let text = |model: &str, lights: &str| {
         format!(
-            "[camera]\neye = [0, 2, 4]\nlook_at = [0, 0, 0]\n[render]\nrenderer = \"path\"\n\
+            "[camera]\neye = [0, 2, 4]\nlook_at = [0, 0, 0]\n[render]\nrenderer = \"path\"\nrr_depth = 2\n\
             [[material]]\nname = \"m\"\n{model}\n\
+            [[material]]\nname = \"white\"\nmodel = \"lambert\"\nreflectance = 0.7\ntwo_sided = true\n\
             [[material]]\nname = \"lamp\"\nmodel = \"lambert\"\nreflectance = 0\nemission = 5\n\
-            {light}\
+            {lights}\
             [[shape]]\ntype = \"quad\"\ncorner = [-5, 0, 5]\nu = [10, 0, 0]\nv = [0, 0, -10]\nmaterial = \"m\"\n\
+            [[shape]]\ntype = \"sphere\"\ncenter = [0.5, 0.5, 0]\nradius = 0.5\nmaterial = \"white\"\n\
             [[shape]]\ntype = \"quad\"\ncorner = [-2, 1.5, -1]\nu = [1, 0, 0]\nv = [0, 0, 1]\nmaterial = \"lamp\"\n"
         )
     };
-    let lambert = "model = \"lambert\"\nreflectance = 0.7";
-    let s = scene(&text(lambert, ""));
-    assert!(super::path_lanes::covers(&s, false));
-    assert!(!super::path_lanes::covers(&s, true), "spectral");
-    assert_lanes_match(&s, Vec3::new(0.0, 2.0, 4.0), 300);
-    let phong = "model = \"phong\"\ndiffuse = 0.5\nspecular = 0.3\nexponent = 20";
-    assert!(!super::path_lanes::covers(&scene(&text(phong, "")), false));
-    let point = "[[light]]\ntype = \"point\"\nposition = [1, 2, 1]\nintensity = 3\n";
-    assert!(!super::path_lanes::covers(
-        &scene(&text(lambert, point)),
-        false
-    ));
+    let models = [
+        "model = \"lambert\"\nreflectance = 0.5",
+        "model = \"phong\"\ndiffuse = 0.5\nspecular = 0.3\nexponent = 20",
+        "model = \"cook-torrance\"\nconductor = \"Cu\"\nroughness = 0.3",
+        "model = \"mirror\"\nf0 = 0.9",
+    ];
+    let lights = [
+        "",
+        "[[light]]\ntype = \"point\"\nposition = [1, 2, 1]\nintensity = 3\n\
+         [[light]]\ntype = \"directional\"\ndirection = [0, -1, -1]\nirradiance = 0.5\n",
+        "[[light]]\ntype = \"environment\"\nradiance = 0.3\n\
+         [[shape]]\ntype = \"sphere\"\ncenter = [-1, 1, 0]\nradius = 0.2\nmaterial = \"lamp\"\n",
+    ];
+    for model in models {
+        for light in lights {
+            assert_lanes_match(&scene(&text(model, light)), Vec3::new(0.0, 2.0, 4.0), 200);
+        }
+    }
 }
