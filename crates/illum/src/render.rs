@@ -236,8 +236,7 @@ fn render_tile(
     samples: std::ops::Range<u32>,
     tile: &mut Film,
 ) -> (u64, u64) {
-    let path = scene.settings.renderer == RendererKind::Path;
-    if path && !scene.settings.spectral && path_lanes::pays_for(scene) {
+    if scene.settings.renderer == RendererKind::Path && !scene.settings.spectral {
         return render_tile_in_lanes(scene, x0, y0, samples, tile);
     }
     render_tile_one_by_one(scene, x0, y0, samples, tile)

@@ -129,48 +129,31 @@ pub fn direct_lighting(
     sampler: &mut PixelSampler,
     rays: &mut RayCount,
 ) -> (Spectrum, bool) {
+    let it = surface.it;
     let mut l = Spectrum::BLACK;
     let mut any_area = false;
-    for (i, light) in shading.lights.iter().enumerate() {
-        any_area |= !light.is_delta();
-        add_light(&mut l, scene, shading, surface, i, n, mis, sampler, rays);
-    }
-    (l, any_area)
-}
-
-/// Adds light i's part of [`direct_lighting`] to `l`, sample by sample.
-#[allow(clippy::too_many_arguments)]
-pub fn add_light(
-    l: &mut Spectrum,
-    scene: &Scene,
-    shading: &Shading,
-    surface: &Surface,
-    i: usize,
-    n: u32,
-    mis: bool,
-    sampler: &mut PixelSampler,
-    rays: &mut RayCount,
-) {
-    let it = surface.it;
-    let light = &shading.lights[i];
-    // V for the sample `ls`.
-    let visibility = |ls: &LightSample, rays: &mut RayCount| match shading.occlusion {
+    // V for the sample `ls` of light i.
+    let visibility = |i: usize, ls: &LightSample, rays: &mut RayCount| match shading.occlusion {
         Occlusion::Traced => visible(scene, surface, ls.wi, ls.distance, rays),
         Occlusion::Ignored => true,
         Occlusion::Mapped(maps) => maps[i].as_ref().is_none_or(|m| m.visible(it.p, surface.ng)),
     };
-    if light.is_delta() {
-        // One direction, no random numbers needed.
-        if let Some(ls) = light.sample_li(it.p, Vec2::ZERO) {
-            *l += light_term(surface, &ls, 1, false, || visibility(&ls, rays));
-        }
-    } else {
-        for u in sampler.stratified_2d(n) {
-            if let Some(ls) = light.sample_li(it.p, u) {
-                *l += light_term(surface, &ls, n, mis, || visibility(&ls, rays));
+    for (i, light) in shading.lights.iter().enumerate() {
+        if light.is_delta() {
+            // One direction, no random numbers needed.
+            if let Some(ls) = light.sample_li(it.p, Vec2::ZERO) {
+                l += light_term(surface, &ls, 1, false, || visibility(i, &ls, rays));
+            }
+        } else {
+            any_area = true;
+            for u in sampler.stratified_2d(n) {
+                if let Some(ls) = light.sample_li(it.p, u) {
+                    l += light_term(surface, &ls, n, mis, || visibility(i, &ls, rays));
+                }
             }
         }
     }
+    (l, any_area)
 }
 
 /// A shaded point as the local model sees it.

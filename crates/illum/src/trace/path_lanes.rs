@@ -1,15 +1,16 @@
 //! The path tracer eight paths at a time (RGB renders). It computes what
 //! [`super::path::radiance`] computes, the same operations in the same
 //! order, so every path gives the same bits; but at a Lambert surface the
-//! arithmetic of the vertex — the shading frame, the sample of each area
-//! light made of triangles and its term f_r L cos θ w / p, the
-//! cosine-weighted BRDF sample and the throughput β — runs in eight-lane
-//! loops, one path per lane, which the compiler turns into vector
-//! instructions. Everything else is done one path at a time by the path
-//! tracer's own steps (`path::arrive`, `path::scatter`,
-//! `shade::add_light`): the rays and hit records, the emission found, the
-//! other lights, the other materials, Russian roulette. A lane whose path
-//! ends takes the next camera sample, so the lanes stay full.
+//! arithmetic of the vertex — the shading frame, each light sample's term
+//! f_r L cos θ w / p (and for an area light of triangles the sample
+//! itself), the cosine-weighted BRDF sample and the throughput β — runs in
+//! eight-lane loops, one path per lane, which the compiler turns into
+//! vector instructions. Everything else is done one path at a time: the
+//! rays and hit records, the emission found and the vertices of other
+//! materials by the path tracer's own steps (`path::arrive`,
+//! `path::scatter`), the samples of other lights by the lights themselves,
+//! Russian roulette. A lane whose path ends takes the next camera sample,
+//! so the lanes stay full.
 
 use std::f32::consts::FRAC_1_PI;
 
@@ -18,10 +19,10 @@ use glam::{Vec2, Vec3};
 use super::path::{self, arrive, scatter, survives_roulette};
 use crate::brdf::Model;
 use crate::geometry::{Ray, offset_ray_origin, unit_circle};
-use crate::light::{AreaLight, Emitter, Source};
+use crate::light::{AreaLight, Emitter, Light, Source};
 use crate::sampling::PixelSampler;
-use crate::scene::{Interaction, Scene};
-use crate::shade::{RayCount, Shading, Surface, add_light, power_heuristic};
+use crate::scene::Scene;
+use crate::shade::{RayCount, Shading, power_heuristic};
 use crate::spectrum::Spectrum;
 
 /// Paths in flight.
@@ -56,17 +57,8 @@ fn dot(a: &V3, b: &V3, i: usize) -> f32 {
     a.x[i] * b.x[i] + a.y[i] * b.y[i] + a.z[i] * b.z[i]
 }
 
-/// Whether the lanes are worth it for `scene`: when every light is an area
-/// light made of triangles, whose samples the lanes compute. Any other
-/// light is sampled one lane at a time, each lane building its shading
-/// frame once more for it, and then the lanes cost more than they save
-/// (docs/benchmarks.md, "Paths in lanes"); the renderer then traces one
-/// path at a time. [`render_jobs`] gives the same bits either way.
-pub fn pays_for(scene: &Scene) -> bool {
-    scene.lights.iter().all(in_lanes)
-}
-
-/// Whether the lanes sample `light` themselves.
+/// Whether the lanes draw `light`'s samples themselves (an area light of
+/// triangles); other lights draw their own, one lane at a time.
 fn in_lanes(light: &Source) -> bool {
     match light {
         Source::Area(area) => matches!(*area.shape, Emitter::Triangles { .. }),
@@ -87,8 +79,6 @@ struct Lane {
 #[derive(Default)]
 struct Vertices {
     live: [bool; N],
-    /// The hit records, for lights sampled one lane at a time.
-    it: [Option<Interaction>; N],
     p: V3,
     /// Normals turned towards the viewer (as `shade::Surface`).
     ng: V3,
@@ -116,7 +106,6 @@ pub fn render_jobs(
         (0..jobs).for_each(|job| done(job, Spectrum::BLACK));
         return;
     }
-    let lights_in_lanes = shading.lights.iter().all(in_lanes);
     let mut lanes: [Option<Lane>; N] = std::array::from_fn(|_| None);
     let mut next_job = 0;
     loop {
@@ -140,33 +129,22 @@ pub fn render_jobs(
             continue;
         }
         let frame = frames(&v);
-        // Next-event estimation at the Lambert vertices, light by light:
-        // area lights of triangles in lanes, the others one lane at a time.
-        let surfaces: [Option<Surface>; N] = if lights_in_lanes {
-            [None; N]
-        } else {
-            std::array::from_fn(|i| {
-                v.it[i]
-                    .as_ref()
-                    .map(|it| Surface::new(shading, it, v.wo.get(i)))
-            })
-        };
+        // Next-event estimation at the Lambert vertices, light by light.
         let mut direct = [Spectrum::BLACK; N];
-        for (j, light) in shading.lights.iter().enumerate() {
-            match light {
-                Source::Area(area) if in_lanes(light) => {
-                    light_sample(scene, area, &v, &frame, &mut lanes, &mut direct, rays);
-                }
-                _ => {
-                    for i in 0..N {
-                        let (Some(surface), Some(lane)) = (&surfaces[i], &mut lanes[i]) else {
-                            continue;
-                        };
-                        let (d, sampler) = (&mut direct[i], &mut lane.sampler);
-                        add_light(d, scene, shading, surface, j, 1, true, sampler, rays);
-                    }
-                }
-            }
+        for light in shading.lights {
+            let samples = match light {
+                Source::Area(area) if in_lanes(light) => triangle_samples(area, &v, &mut lanes),
+                _ => other_samples(light, &v, &mut lanes),
+            };
+            add_terms(
+                scene,
+                &v,
+                &frame,
+                &samples,
+                !light.is_delta(),
+                &mut direct,
+                rays,
+            );
         }
         for i in 0..N {
             if let (true, Some(lane)) = (v.live[i], &mut lanes[i]) {
@@ -226,7 +204,6 @@ fn arrive_all(
         for (c, rho) in [rho.r, rho.g, rho.b].into_iter().enumerate() {
             v.f[c][i] = rho * FRAC_1_PI;
         }
-        v.it[i] = Some(it);
     }
     v
 }
@@ -264,18 +241,25 @@ fn frames(v: &Vertices) -> Frames {
     f
 }
 
-/// One sample of the area light `light` at each live vertex (as
-/// `AreaLight::sample_li` and `shade::light_term`), its shadow ray traced
-/// and its term added to `direct`.
-fn light_sample(
-    scene: &Scene,
+/// One light sample at each live vertex: the direction wi, the distance to
+/// the light, the value L (or E) and its density, where the light gave one.
+#[derive(Default)]
+struct LightSamples {
+    sampled: [bool; N],
+    wi: V3,
+    distance: Lanes,
+    value: [Lanes; 3],
+    pdf: Lanes,
+}
+
+/// A sample of the area light of triangles `light` at each live vertex, as
+/// `AreaLight::sample_li` draws it: the triangle one lane at a time, the
+/// point on it and the direction in lanes.
+fn triangle_samples(
     light: &AreaLight,
     v: &Vertices,
-    frame: &Frames,
     lanes: &mut [Option<Lane>; N],
-    direct: &mut [Spectrum; N],
-    rays: &mut RayCount,
-) {
+) -> LightSamples {
     let Emitter::Triangles {
         triangles,
         normals,
@@ -283,9 +267,8 @@ fn light_sample(
         area,
     } = &*light.shape
     else {
-        unreachable!("light_sample takes lights made of triangles")
+        unreachable!("triangle_samples takes lights made of triangles")
     };
-    // The sample's triangle and the rest of u, one lane at a time.
     let (mut p0, mut e1, mut e2, mut n) =
         (V3::default(), V3::default(), V3::default(), V3::default());
     let (mut ux, mut uy) = ([0.0; N], [0.0; N]);
@@ -302,15 +285,12 @@ fn light_sample(
         n.set(i, normals[k]);
         (ux[i], uy[i]) = (rest, u.y);
     }
-    let value = light.radiance;
     let pdf_area = 1.0 / area;
-    let mut wi = V3::default();
-    let (mut distance, mut term) = ([0.0; N], [[0.0; N]; 3]);
-    let mut ok = [false; N];
+    let mut s = LightSamples::default();
     for i in 0..N {
         // y uniform on the triangle, and wi, r, cos θ' towards it.
-        let s = ux[i].sqrt();
-        let (a, b) = (s * (1.0 - uy[i]), s * uy[i]);
+        let sq = ux[i].sqrt();
+        let (a, b) = (sq * (1.0 - uy[i]), sq * uy[i]);
         let to = [
             p0.x[i] + a * e1.x[i] + b * e2.x[i] - v.p.x[i],
             p0.y[i] + a * e1.y[i] + b * e2.y[i] - v.p.y[i],
@@ -318,16 +298,61 @@ fn light_sample(
         ];
         let d2 = to[0] * to[0] + to[1] * to[1] + to[2] * to[2];
         let d = d2.sqrt();
-        (wi.x[i], wi.y[i], wi.z[i]) = (to[0] / d, to[1] / d, to[2] / d);
-        distance[i] = d;
-        let cos_light = -dot(&wi, &n, i);
+        (s.wi.x[i], s.wi.y[i], s.wi.z[i]) = (to[0] / d, to[1] / d, to[2] / d);
+        s.distance[i] = d;
+        let cos_light = -dot(&s.wi, &n, i);
         let jacobian = d2 / cos_light.abs();
-        let pdf = pdf_area * jacobian;
-        let sampled = !(cos_light <= 0.0 || cos_light.is_nan()) & (d2 > 0.0) & jacobian.is_finite();
-        // The term f_r L cos θ w / p, MIS-weighted against the BRDF's density.
-        let cos = dot(&v.ns, &wi, i);
-        let cos_g = dot(&v.ng, &wi, i);
-        let wi_z = dot(&wi, &v.ns, i);
+        s.pdf[i] = pdf_area * jacobian;
+        s.sampled[i] =
+            !(cos_light <= 0.0 || cos_light.is_nan()) & (d2 > 0.0) & jacobian.is_finite();
+    }
+    let value = light.radiance;
+    s.value = [[value.r; N], [value.g; N], [value.b; N]];
+    s
+}
+
+/// A sample of any other light at each live vertex, drawn one lane at a
+/// time by the light itself (`Light::sample_li`, as `shade::direct_lighting`
+/// draws it).
+fn other_samples(light: &Source, v: &Vertices, lanes: &mut [Option<Lane>; N]) -> LightSamples {
+    let mut s = LightSamples::default();
+    for (i, slot) in lanes.iter_mut().enumerate() {
+        let (true, Some(lane)) = (v.live[i], slot) else {
+            continue;
+        };
+        let u = if light.is_delta() {
+            Vec2::ZERO // one direction, no random numbers
+        } else {
+            lane.sampler.stratified_2d(1).next().expect("one point")
+        };
+        if let Some(ls) = light.sample_li(v.p.get(i), u) {
+            s.sampled[i] = true;
+            s.wi.set(i, ls.wi);
+            s.distance[i] = ls.distance;
+            (s.value[0][i], s.value[1][i], s.value[2][i]) = (ls.value.r, ls.value.g, ls.value.b);
+            s.pdf[i] = ls.pdf;
+        }
+    }
+    s
+}
+
+/// Adds each lane's light sample term f_r L cos θ w / p (as
+/// `shade::light_term`: w the power heuristic against the BRDF's density
+/// if `weighted`, else 1) to `direct`, if its shadow ray is clear.
+fn add_terms(
+    scene: &Scene,
+    v: &Vertices,
+    frame: &Frames,
+    s: &LightSamples,
+    weighted: bool,
+    direct: &mut [Spectrum; N],
+    rays: &mut RayCount,
+) {
+    let (mut term, mut ok) = ([[0.0; N]; 3], [false; N]);
+    for i in 0..N {
+        let cos = dot(&v.ns, &s.wi, i);
+        let cos_g = dot(&v.ng, &s.wi, i);
+        let wi_z = dot(&s.wi, &v.ns, i);
         let wo_z = frame.wo_local.z[i];
         let up = (wi_z > 0.0) & (wo_z > 0.0);
         let f = [0, 1, 2].map(|c| if up { v.f[c][i] } else { 0.0 });
@@ -336,23 +361,27 @@ fn light_sample(
         } else {
             wi_z.max(0.0) * FRAC_1_PI
         };
-        let w = power_heuristic(pdf, pdf_brdf);
-        let k = cos * w / (pdf * 1.0);
-        term[0][i] = f[0] * value.r * k;
-        term[1][i] = f[1] * value.g * k;
-        term[2][i] = f[2] * value.b * k;
-        ok[i] = v.live[i]
-            & sampled
-            & !(cos <= 0.0 || cos_g <= 0.0 || value.is_black())
-            & !(f[0] == 0.0 && f[1] == 0.0 && f[2] == 0.0);
+        let w = if weighted {
+            power_heuristic(s.pdf[i], pdf_brdf)
+        } else {
+            1.0
+        };
+        let k = cos * w / (s.pdf[i] * 1.0);
+        let value = [0, 1, 2].map(|c| s.value[c][i]);
+        for c in 0..3 {
+            term[c][i] = f[c] * value[c] * k;
+        }
+        let black = |x: [f32; 3]| x[0] == 0.0 && x[1] == 0.0 && x[2] == 0.0;
+        ok[i] =
+            v.live[i] & s.sampled[i] & !(cos <= 0.0 || cos_g <= 0.0 || black(value)) & !black(f);
     }
     for i in 0..N {
         if !ok[i] {
             continue;
         }
         rays.0 += 1;
-        let shadow = Ray::new(v.origin[i], wi.get(i));
-        if !scene.occluded(&shadow, distance[i] * SHADOW_END) {
+        let shadow = Ray::new(v.origin[i], s.wi.get(i));
+        if !scene.occluded(&shadow, s.distance[i] * SHADOW_END) {
             direct[i] += Spectrum::new(term[0][i], term[1][i], term[2][i]);
         }
     }

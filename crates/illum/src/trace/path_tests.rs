@@ -256,9 +256,10 @@ fn the_path_tracer_in_lanes_gives_every_furnace_path_the_same_bits() {
 
 #[test]
 fn the_path_tracer_in_lanes_gives_the_same_bits_with_every_model_and_light() {
-    // Lambert vertices in lanes, every other material one by one; area
-    // lights of triangles in lanes, the others (point, spot, directional,
-    // a sphere and a disk emitter, the environment) one by one.
+    // Lambert vertices in lanes, every other material one by one; the
+    // samples of area lights of triangles drawn in lanes, those of the
+    // others (point, directional, a sphere emitter, the environment) by the
+    // lights one lane at a time.
     let text = |model: &str, lights: &str| {
         format!(
             "[camera]\neye = [0, 2, 4]\nlook_at = [0, 0, 0]\n[render]\nrenderer = \"path\"\nrr_depth = 2\n\
