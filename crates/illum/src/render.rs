@@ -242,6 +242,28 @@ fn render_tile(
     render_tile_one_by_one(scene, x0, y0, samples, tile)
 }
 
+/// The camera samples of `samples` a tile still has to take, in the order
+/// they are added to it: (x, y) in the tile and the sample's number.
+fn tile_jobs(tile: &Film, samples: std::ops::Range<u32>) -> Vec<(u32, u32, u32)> {
+    let mut jobs = Vec::new();
+    for ty in 0..tile.height {
+        for tx in 0..tile.width {
+            let first = samples.start.max(tile.taken(tx, ty));
+            jobs.extend((first..samples.end).map(|s| (tx, ty, s)));
+        }
+    }
+    jobs
+}
+
+/// Camera sample `s` of pixel (x, y): its camera ray and its sampler.
+fn camera_sample(scene: &Scene, x: u32, y: u32, s: u32) -> (crate::geometry::Ray, PixelSampler) {
+    let pixel = y as u64 * scene.camera.width as u64 + x as u64;
+    let sampler = PixelSampler::new(scene.settings.seed, pixel, s, scene.settings.spp)
+        .with_kind(scene.settings.sampler);
+    let film_point = Vec2::new(x as f32, y as f32) + sampler.pixel_offset();
+    (scene.camera.ray(film_point), sampler)
+}
+
 /// [`render_tile`] one camera sample after the other.
 fn render_tile_one_by_one(
     scene: &Scene,
@@ -250,37 +272,23 @@ fn render_tile_one_by_one(
     samples: std::ops::Range<u32>,
     tile: &mut Film,
 ) -> (u64, u64) {
-    let spp = scene.settings.spp;
-    let seed = scene.settings.seed;
-    let width = scene.camera.width as u64;
     let mut rays = RayCount::default();
-    let mut taken = 0;
     let rgb = Shading::of(scene);
     let mut spectral = SpectralScene::default();
-    for ty in 0..tile.height {
-        for tx in 0..tile.width {
-            let (x, y) = (x0 + tx, y0 + ty);
-            let pixel = y as u64 * width + x as u64;
-            let first = samples.start.max(tile.taken(tx, ty));
-            taken += samples.end.saturating_sub(first) as u64;
-            for s in first..samples.end {
-                let mut sampler =
-                    PixelSampler::new(seed, pixel, s, spp).with_kind(scene.settings.sampler);
-                let film_point = Vec2::new(x as f32, y as f32) + sampler.pixel_offset();
-                let ray = scene.camera.ray(film_point);
-                let l = if scene.settings.spectral {
-                    let w = SampledWavelengths::visible(sampler.next_1d() as f64);
-                    spectral.update(scene, &w);
-                    let v = radiance(scene, &spectral.shading(), &ray, &mut sampler, &mut rays);
-                    estimate::to_rgb([v.r as f64, v.g as f64, v.b as f64], &w)
-                } else {
-                    radiance(scene, &rgb, &ray, &mut sampler, &mut rays)
-                };
-                tile.add_sample(tx, ty, l);
-            }
-        }
+    let jobs = tile_jobs(tile, samples);
+    for &(tx, ty, s) in &jobs {
+        let (ray, mut sampler) = camera_sample(scene, x0 + tx, y0 + ty, s);
+        let l = if scene.settings.spectral {
+            let w = SampledWavelengths::visible(sampler.next_1d() as f64);
+            spectral.update(scene, &w);
+            let v = radiance(scene, &spectral.shading(), &ray, &mut sampler, &mut rays);
+            estimate::to_rgb([v.r as f64, v.g as f64, v.b as f64], &w)
+        } else {
+            radiance(scene, &rgb, &ray, &mut sampler, &mut rays)
+        };
+        tile.add_sample(tx, ty, l);
     }
-    (rays.0, taken)
+    (rays.0, jobs.len() as u64)
 }
 
 /// [`render_tile`] by the path tracer in lanes (which computes each camera
@@ -293,24 +301,10 @@ fn render_tile_in_lanes(
     samples: std::ops::Range<u32>,
     tile: &mut Film,
 ) -> (u64, u64) {
-    let spp = scene.settings.spp;
-    let width = scene.camera.width as u64;
-    // The camera samples of the tile in order: (pixel in the tile, sample).
-    let mut jobs = Vec::new();
-    for ty in 0..tile.height {
-        for tx in 0..tile.width {
-            let first = samples.start.max(tile.taken(tx, ty));
-            jobs.extend((first..samples.end).map(|s| (tx, ty, s)));
-        }
-    }
+    let jobs = tile_jobs(tile, samples);
     let start = |job: usize| {
         let (tx, ty, s) = jobs[job];
-        let (x, y) = (x0 + tx, y0 + ty);
-        let pixel = y as u64 * width + x as u64;
-        let sampler =
-            PixelSampler::new(scene.settings.seed, pixel, s, spp).with_kind(scene.settings.sampler);
-        let film_point = Vec2::new(x as f32, y as f32) + sampler.pixel_offset();
-        (scene.camera.ray(film_point), sampler)
+        camera_sample(scene, x0 + tx, y0 + ty, s)
     };
     let mut l = vec![crate::spectrum::Spectrum::BLACK; jobs.len()];
     let mut rays = RayCount::default();

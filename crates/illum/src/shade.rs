@@ -57,7 +57,7 @@ impl<'a> Shading<'a> {
 
 /// Shadow rays stop this fraction short of the light, so that a light on a
 /// surface is not shadowed by that surface.
-const SHADOW_END: f32 = 1.0 - 1e-4;
+pub(crate) const SHADOW_END: f32 = 1.0 - 1e-4;
 
 /// Counts the rays a shading computation traced.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

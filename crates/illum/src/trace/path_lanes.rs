@@ -22,14 +22,11 @@ use crate::geometry::{Ray, offset_ray_origin, unit_circle};
 use crate::light::{AreaLight, Emitter, Light, Source};
 use crate::sampling::PixelSampler;
 use crate::scene::Scene;
-use crate::shade::{RayCount, Shading, power_heuristic};
+use crate::shade::{RayCount, SHADOW_END, Shading, power_heuristic};
 use crate::spectrum::Spectrum;
 
 /// Paths in flight.
 const N: usize = 8;
-
-/// Shadow rays stop this fraction short of the light (as `shade::visible`).
-const SHADOW_END: f32 = 1.0 - 1e-4;
 
 type Lanes = [f32; N];
 
