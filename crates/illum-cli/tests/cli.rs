@@ -144,29 +144,35 @@ fn the_cornell_box_has_its_red_wall_on_the_left_and_green_on_the_right() {
 fn images_are_bit_identical_for_one_and_two_threads() {
     let dir = workdir("threads");
     let scene = scenes_dir().join("default.toml");
-    for t in ["1", "2"] {
-        let out = format!("t{t}.pfm");
-        let o = illum(
-            &[
-                "render",
-                scene.to_str().unwrap(),
-                "--res",
-                "70x30",
-                "--spp",
-                "3",
-                "--threads",
-                t,
-                "-o",
-                &out,
-            ],
-            &dir,
+    // The direct renderer, and the path tracer (eight paths per thread).
+    for renderer in ["direct", "path"] {
+        for t in ["1", "2"] {
+            let out = format!("{renderer}-t{t}.pfm");
+            let o = illum(
+                &[
+                    "render",
+                    scene.to_str().unwrap(),
+                    "--renderer",
+                    renderer,
+                    "--res",
+                    "70x30",
+                    "--spp",
+                    "3",
+                    "--threads",
+                    t,
+                    "-o",
+                    &out,
+                ],
+                &dir,
+            );
+            assert!(o.status.success(), "{}", stderr(&o));
+        }
+        assert_eq!(
+            std::fs::read(dir.join(format!("{renderer}-t1.pfm"))).unwrap(),
+            std::fs::read(dir.join(format!("{renderer}-t2.pfm"))).unwrap(),
+            "{renderer}"
         );
-        assert!(o.status.success(), "{}", stderr(&o));
     }
-    assert_eq!(
-        std::fs::read(dir.join("t1.pfm")).unwrap(),
-        std::fs::read(dir.join("t2.pfm")).unwrap()
-    );
 }
 
 #[test]
@@ -741,30 +747,42 @@ fn compare_puts_the_shading_methods_side_by_side() {
 #[test]
 fn parts_rendered_by_separate_processes_merge_to_the_same_bits() {
     let dir = workdir("tiles");
-    let render = |extra: &[&str], out: &str| {
-        let mut a = vec!["render", "--res", "40x70", "--spp", "2", "-o", out];
-        a.extend_from_slice(extra);
-        let o = illum(&a, &dir);
-        assert!(o.status.success(), "{}", stderr(&o));
-    };
-    render(&[], "whole.exr");
-    for i in 0..3 {
-        render(&["--tile", &format!("{i}/3")], &format!("part{i}.exr"));
-    }
-    let o = illum(
-        &[
-            "merge",
-            "part2.exr",
-            "part0.exr",
-            "part1.exr",
-            "-o",
-            "merged.exr",
-        ],
-        &dir,
-    );
-    assert!(o.status.success(), "{}", stderr(&o));
     let bits = |f: &str| exr_bits(&dir.join(f));
-    assert_eq!(bits("merged.exr"), bits("whole.exr"));
+    // The direct renderer, and the path tracer (eight paths per thread).
+    for renderer in ["direct", "path"] {
+        let render = |extra: &[&str], out: &str| {
+            let mut a = vec![
+                "render",
+                "--renderer",
+                renderer,
+                "--res",
+                "40x70",
+                "--spp",
+                "2",
+            ];
+            a.extend_from_slice(&["-o", out]);
+            a.extend_from_slice(extra);
+            let o = illum(&a, &dir);
+            assert!(o.status.success(), "{}", stderr(&o));
+        };
+        render(&[], "whole.exr");
+        for i in 0..3 {
+            render(&["--tile", &format!("{i}/3")], &format!("part{i}.exr"));
+        }
+        let o = illum(
+            &[
+                "merge",
+                "part2.exr",
+                "part0.exr",
+                "part1.exr",
+                "-o",
+                "merged.exr",
+            ],
+            &dir,
+        );
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert_eq!(bits("merged.exr"), bits("whole.exr"), "{renderer}");
+    }
     // A missing part and a part given twice are errors.
     let o = illum(&["merge", "part0.exr", "part1.exr", "-o", "m.exr"], &dir);
     assert_eq!(o.status.code(), Some(2));
@@ -780,25 +798,36 @@ fn a_resumed_checkpoint_gives_the_bits_of_an_uninterrupted_render() {
         let o = illum(a, &dir);
         assert!(o.status.success(), "{}", stderr(&o));
     };
-    let common = ["render", "--res", "48x40", "--spp", "40"];
-    run(&[&common[..], &["-o", "full.exr"]].concat());
-    // Stopped almost at once (whatever was done is in the checkpoint) ...
-    run(&[
-        &common[..],
-        &[
-            "--time-limit",
-            "0.001",
-            "--checkpoint",
-            "ck.exr",
-            "-o",
-            "a.exr",
-        ],
-    ]
-    .concat());
-    // ... and resumed to the end.
-    run(&[&common[..], &["--resume", "ck.exr", "-o", "b.exr"]].concat());
     let bits = |f: &str| exr_bits(&dir.join(f));
-    assert_eq!(bits("b.exr"), bits("full.exr"));
+    // The direct renderer, and the path tracer (eight paths per thread).
+    for renderer in ["direct", "path"] {
+        let common = [
+            "render",
+            "--renderer",
+            renderer,
+            "--res",
+            "48x40",
+            "--spp",
+            "40",
+        ];
+        run(&[&common[..], &["-o", "full.exr"]].concat());
+        // Stopped almost at once (whatever was done is in the checkpoint) ...
+        run(&[
+            &common[..],
+            &[
+                "--time-limit",
+                "0.001",
+                "--checkpoint",
+                "ck.exr",
+                "-o",
+                "a.exr",
+            ],
+        ]
+        .concat());
+        // ... and resumed to the end.
+        run(&[&common[..], &["--resume", "ck.exr", "-o", "b.exr"]].concat());
+        assert_eq!(bits("b.exr"), bits("full.exr"), "{renderer}");
+    }
     // A checkpoint of another render is refused.
     let o = illum(
         &[
