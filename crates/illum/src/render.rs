@@ -236,26 +236,28 @@ fn render_tile(
     samples: std::ops::Range<u32>,
     tile: &mut Film,
 ) -> (u64, u64) {
-    if scene.settings.renderer == RendererKind::Path && !scene.settings.spectral {
+    let path = scene.settings.renderer == RendererKind::Path;
+    if path && !scene.settings.spectral && path_lanes::help(scene) {
         return render_tile_in_lanes(scene, x0, y0, samples, tile);
     }
     render_tile_one_by_one(scene, x0, y0, samples, tile)
 }
 
-/// The camera samples of `samples` a tile still has to take, in the order
-/// they are added to it: (x, y) in the tile and the sample's number.
-fn tile_jobs(tile: &Film, samples: std::ops::Range<u32>) -> Vec<(u32, u32, u32)> {
-    let mut jobs = Vec::new();
-    for ty in 0..tile.height {
-        for tx in 0..tile.width {
-            let first = samples.start.max(tile.taken(tx, ty));
-            jobs.extend((first..samples.end).map(|s| (tx, ty, s)));
-        }
-    }
-    jobs
+/// The pixels of a tile, each with the samples of `samples` it still has to
+/// take, in the order they are added to it: (x, y) in the tile and the
+/// samples' numbers.
+fn tile_pixels(
+    tile: &Film,
+    samples: std::ops::Range<u32>,
+) -> impl Iterator<Item = (u32, u32, std::ops::Range<u32>)> + '_ {
+    (0..tile.height).flat_map(move |ty| {
+        let samples = samples.clone();
+        (0..tile.width).map(move |tx| (tx, ty, samples.start.max(tile.taken(tx, ty))..samples.end))
+    })
 }
 
 /// Camera sample `s` of pixel (x, y): its camera ray and its sampler.
+#[inline(always)]
 fn camera_sample(scene: &Scene, x: u32, y: u32, s: u32) -> (crate::geometry::Ray, PixelSampler) {
     let pixel = y as u64 * scene.camera.width as u64 + x as u64;
     let sampler = PixelSampler::new(scene.settings.seed, pixel, s, scene.settings.spp)
@@ -275,20 +277,24 @@ fn render_tile_one_by_one(
     let mut rays = RayCount::default();
     let rgb = Shading::of(scene);
     let mut spectral = SpectralScene::default();
-    let jobs = tile_jobs(tile, samples);
-    for &(tx, ty, s) in &jobs {
-        let (ray, mut sampler) = camera_sample(scene, x0 + tx, y0 + ty, s);
-        let l = if scene.settings.spectral {
-            let w = SampledWavelengths::visible(sampler.next_1d() as f64);
-            spectral.update(scene, &w);
-            let v = radiance(scene, &spectral.shading(), &ray, &mut sampler, &mut rays);
-            estimate::to_rgb([v.r as f64, v.g as f64, v.b as f64], &w)
-        } else {
-            radiance(scene, &rgb, &ray, &mut sampler, &mut rays)
-        };
-        tile.add_sample(tx, ty, l);
+    let mut taken = 0;
+    let pixels: Vec<_> = tile_pixels(tile, samples).collect();
+    for (tx, ty, samples) in pixels {
+        taken += samples.len() as u64;
+        for s in samples {
+            let (ray, mut sampler) = camera_sample(scene, x0 + tx, y0 + ty, s);
+            let l = if scene.settings.spectral {
+                let w = SampledWavelengths::visible(sampler.next_1d() as f64);
+                spectral.update(scene, &w);
+                let v = radiance(scene, &spectral.shading(), &ray, &mut sampler, &mut rays);
+                estimate::to_rgb([v.r as f64, v.g as f64, v.b as f64], &w)
+            } else {
+                radiance(scene, &rgb, &ray, &mut sampler, &mut rays)
+            };
+            tile.add_sample(tx, ty, l);
+        }
     }
-    (rays.0, jobs.len() as u64)
+    (rays.0, taken)
 }
 
 /// [`render_tile`] by the path tracer in lanes (which computes each camera
@@ -301,7 +307,9 @@ fn render_tile_in_lanes(
     samples: std::ops::Range<u32>,
     tile: &mut Film,
 ) -> (u64, u64) {
-    let jobs = tile_jobs(tile, samples);
+    let jobs: Vec<(u32, u32, u32)> = tile_pixels(tile, samples)
+        .flat_map(|(tx, ty, samples)| samples.map(move |s| (tx, ty, s)))
+        .collect();
     let start = |job: usize| {
         let (tx, ty, s) = jobs[job];
         camera_sample(scene, x0 + tx, y0 + ty, s)

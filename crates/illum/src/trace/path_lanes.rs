@@ -54,6 +54,17 @@ fn dot(a: &V3, b: &V3, i: usize) -> f32 {
     a.x[i] * b.x[i] + a.y[i] * b.y[i] + a.z[i] * b.z[i]
 }
 
+/// Whether the lanes help: when some material is Lambert. Without one every
+/// vertex scatters one by one and the lanes add only their bookkeeping
+/// (docs/benchmarks.md, "Paths in lanes"); [`render_jobs`] gives the same
+/// bits either way.
+pub fn help(scene: &Scene) -> bool {
+    scene
+        .materials
+        .iter()
+        .any(|m| matches!(m.model, Model::Lambert(_)))
+}
+
 /// Whether the lanes draw `light`'s samples themselves (an area light of
 /// triangles); other lights draw their own, one lane at a time.
 fn in_lanes(light: &Source) -> bool {
