@@ -216,18 +216,19 @@ fn arrive_all(
     v
 }
 
-/// Each lane's shading frame (`Frame::from_normal` of ns) and wo in it.
+/// Each lane's shading frame (`Frame::from_normal` of ns: s, t, ns) and
+/// the z component of wo in it, cos θ_o (all a Lambert vertex needs of wo).
 struct Frames {
     s: V3,
     t: V3,
-    wo_local: V3,
+    wo_z: Lanes,
 }
 
 fn frames(v: &Vertices) -> Frames {
     let mut f = Frames {
         s: V3::default(),
         t: V3::default(),
-        wo_local: V3::default(),
+        wo_z: [0.0; N],
     };
     for i in 0..N {
         let (nx, ny, nz) = (v.ns.x[i], v.ns.y[i], v.ns.z[i]);
@@ -242,9 +243,7 @@ fn frames(v: &Vertices) -> Frames {
         f.t.z[i] = -ny;
     }
     for i in 0..N {
-        f.wo_local.x[i] = dot(&v.wo, &f.s, i);
-        f.wo_local.y[i] = dot(&v.wo, &f.t, i);
-        f.wo_local.z[i] = dot(&v.wo, &v.ns, i);
+        f.wo_z[i] = dot(&v.wo, &v.ns, i);
     }
     f
 }
@@ -361,7 +360,7 @@ fn add_terms(
         let cos = dot(&v.ns, &s.wi, i);
         let cos_g = dot(&v.ng, &s.wi, i);
         let wi_z = dot(&s.wi, &v.ns, i);
-        let wo_z = frame.wo_local.z[i];
+        let wo_z = frame.wo_z[i];
         let up = (wi_z > 0.0) & (wo_z > 0.0);
         let f = [0, 1, 2].map(|c| if up { v.f[c][i] } else { 0.0 });
         let pdf_brdf = if wo_z <= 0.0 {
@@ -419,7 +418,7 @@ fn brdf_sample(
         let (cos_phi, sin_phi) = unit_circle(u[i].y);
         let (x, y, z) = (r * cos_phi, r * sin_phi, (1.0 - u[i].x).max(0.0).sqrt());
         let p = z.max(0.0) * FRAC_1_PI;
-        let wo_z = frame.wo_local.z[i];
+        let wo_z = frame.wo_z[i];
         let up = (z > 0.0) & (wo_z > 0.0);
         let f = [0, 1, 2].map(|c| if up { v.f[c][i] } else { 0.0 });
         next.x[i] = x * frame.s.x[i] + y * frame.t.x[i] + z * v.ns.x[i];
