@@ -5,7 +5,8 @@
 //! f_r L cos θ w / p (and for an area light of triangles the sample
 //! itself), the cosine-weighted BRDF sample and the throughput β — runs in
 //! eight-lane loops, one path per lane, which the compiler turns into
-//! vector instructions. Everything else is done one path at a time: the
+//! vector instructions (calling the scalar formulas, `Frame::from_normal`,
+//! `cosine_hemisphere`, lane by lane where they exist). Everything else is done one path at a time: the
 //! rays and hit records, the emission found and the vertices of other
 //! materials by the path tracer's own steps (`path::arrive`,
 //! `path::scatter`), the samples of other lights by the lights themselves,
@@ -18,7 +19,8 @@ use glam::{Vec2, Vec3};
 
 use super::path::{self, arrive, scatter, survives_roulette};
 use crate::brdf::Model;
-use crate::geometry::{Ray, offset_ray_origin, unit_circle};
+use crate::brdf::lobe::{cosine_hemisphere, cosine_hemisphere_pdf};
+use crate::geometry::{Frame, Ray, offset_ray_origin};
 use crate::light::{AreaLight, Emitter, Light, Source};
 use crate::sampling::PixelSampler;
 use crate::scene::Scene;
@@ -231,18 +233,9 @@ fn frames(v: &Vertices) -> Frames {
         wo_z: [0.0; N],
     };
     for i in 0..N {
-        let (nx, ny, nz) = (v.ns.x[i], v.ns.y[i], v.ns.z[i]);
-        let sign = 1.0f32.copysign(nz);
-        let a = -1.0 / (sign + nz);
-        let b = nx * ny * a;
-        f.s.x[i] = 1.0 + sign * nx * nx * a;
-        f.s.y[i] = sign * b;
-        f.s.z[i] = -sign * nx;
-        f.t.x[i] = b;
-        f.t.y[i] = sign + ny * ny * a;
-        f.t.z[i] = -ny;
-    }
-    for i in 0..N {
+        let frame = Frame::from_normal(v.ns.get(i));
+        f.s.set(i, frame.s);
+        f.t.set(i, frame.t);
         f.wo_z[i] = dot(&v.wo, &v.ns, i);
     }
     f
@@ -363,10 +356,11 @@ fn add_terms(
         let wo_z = frame.wo_z[i];
         let up = (wi_z > 0.0) & (wo_z > 0.0);
         let f = [0, 1, 2].map(|c| if up { v.f[c][i] } else { 0.0 });
+        // Lambert::pdf (the density depends on wi's z only).
         let pdf_brdf = if wo_z <= 0.0 {
             0.0
         } else {
-            wi_z.max(0.0) * FRAC_1_PI
+            cosine_hemisphere_pdf(Vec3::new(0.0, 0.0, wi_z))
         };
         let w = if weighted {
             power_heuristic(s.pdf[i], pdf_brdf)
@@ -413,17 +407,17 @@ fn brdf_sample(
     let mut next = V3::default();
     let (mut pdf, mut scale, mut go) = ([0.0; N], [[0.0; N]; 3], [false; N]);
     for i in 0..N {
-        // cosine_hemisphere(u) in the shading frame.
-        let r = u[i].x.sqrt();
-        let (cos_phi, sin_phi) = unit_circle(u[i].y);
-        let (x, y, z) = (r * cos_phi, r * sin_phi, (1.0 - u[i].x).max(0.0).sqrt());
-        let p = z.max(0.0) * FRAC_1_PI;
+        let w = cosine_hemisphere(u[i]);
+        let (z, p) = (w.z, cosine_hemisphere_pdf(w));
         let wo_z = frame.wo_z[i];
         let up = (z > 0.0) & (wo_z > 0.0);
         let f = [0, 1, 2].map(|c| if up { v.f[c][i] } else { 0.0 });
-        next.x[i] = x * frame.s.x[i] + y * frame.t.x[i] + z * v.ns.x[i];
-        next.y[i] = x * frame.s.y[i] + y * frame.t.y[i] + z * v.ns.y[i];
-        next.z[i] = x * frame.s.z[i] + y * frame.t.z[i] + z * v.ns.z[i];
+        let to_world = Frame {
+            s: frame.s.get(i),
+            t: frame.t.get(i),
+            n: v.ns.get(i),
+        };
+        next.set(i, to_world.to_world(w));
         let below = dot(&next, &v.ng, i) <= 0.0;
         let k = z / p;
         for c in 0..3 {
