@@ -432,7 +432,7 @@ fn bench_bvh(args: BvhArgs) -> Result<()> {
 
     let prims: Vec<Primitive> = (0..mesh.triangle_count())
         .map(|i| Primitive {
-            shape: Shape::Triangle(mesh.triangle(i)),
+            shape: Shape::Triangle(mesh.triangle(i).into()),
             geometry: 0,
             index: i as u32,
         })

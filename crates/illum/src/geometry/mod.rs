@@ -3,6 +3,7 @@
 
 mod bounds;
 mod disk;
+mod f4;
 mod frame;
 mod mesh;
 mod offset;
@@ -20,7 +21,7 @@ pub use offset::{gamma, offset_ray_origin};
 pub use ray::Ray;
 pub use sphere::Sphere;
 pub use transform::Transform;
-pub use triangle::{RayPrecomp, TriangleHit, intersect_triangle};
+pub use triangle::{RayPrecomp, Triangle, TriangleHit, intersect_triangle};
 pub use warp::{uniform_sphere, unit_circle};
 
 pub use glam::{Mat3, Mat4, Vec2, Vec3};

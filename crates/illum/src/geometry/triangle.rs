@@ -13,7 +13,37 @@
 
 use glam::Vec3;
 
+use super::f4::F4;
 use super::{Ray, gamma};
+
+/// A triangle (p0, p1, p2) stored by coordinate: row a holds the a
+/// coordinates of p0, p1, p2 (and p0's again, padding), so that the test
+/// transforms the three vertices together.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Triangle {
+    rows: [[f32; 4]; 3],
+}
+
+impl Triangle {
+    pub fn new(p: [Vec3; 3]) -> Self {
+        let row = |a: usize| [p[0][a], p[1][a], p[2][a], p[0][a]];
+        Self {
+            rows: [row(0), row(1), row(2)],
+        }
+    }
+
+    /// The vertices p0, p1, p2.
+    pub fn points(&self) -> [Vec3; 3] {
+        let [x, y, z] = self.rows;
+        std::array::from_fn(|i| Vec3::new(x[i], y[i], z[i]))
+    }
+}
+
+impl From<[Vec3; 3]> for Triangle {
+    fn from(p: [Vec3; 3]) -> Self {
+        Self::new(p)
+    }
+}
 
 /// Per-ray constants of the watertight test: the axis permutation
 /// (kx, ky, kz) and the shear (Sx, Sy, Sz) that map a point p relative to
@@ -21,9 +51,10 @@ use super::{Ray, gamma};
 /// y' = p_ky − Sy p_kz, z' = Sz p_kz.
 #[derive(Clone, Copy, Debug)]
 pub struct RayPrecomp {
-    pub o: Vec3,
     /// The permutation (kx, ky, kz).
     k: [usize; 3],
+    /// The origin's coordinates o_kx, o_ky, o_kz.
+    o: [f32; 3],
     /// −Sx, −Sy and Sz: x' = p_kx + (−Sx) p_kz, y' = p_ky + (−Sy) p_kz,
     /// z' = Sz p_kz.
     shear: [f32; 3],
@@ -37,26 +68,32 @@ impl RayPrecomp {
         let x_largest = (a.x > a.y) & (a.x > a.z);
         let y_larger = a.y > a.z;
         let kz = (!x_largest as usize) * (2 - y_larger as usize);
-        let d = ray.d.to_array();
+        let (d, o) = (ray.d.to_array(), ray.o.to_array());
         let dz = d[kz];
         // Keep the winding of the sheared triangle: swap kx, ky if d_kz < 0.
         let swap = (dz < 0.0) as usize;
         let (kx, ky) = ((kz + 1 + swap) % 3, (kz + 2 - swap) % 3);
         Self {
-            o: ray.o,
             k: [kx, ky, kz],
+            o: [o[kx], o[ky], o[kz]],
             shear: [-(d[kx] / dz), -(d[ky] / dz), 1.0 / dz],
         }
     }
 
-    /// The sheared coordinates (x', y', z') of p − o.
+    /// The sheared coordinates x', y', z' of p − o for the three vertices
+    /// at once (lanes 0–2).
     #[inline(always)]
-    fn shear(&self, p: &Vec3) -> (f32, f32, f32) {
+    fn shear(&self, tri: &Triangle) -> [F4; 3] {
         let [kx, ky, kz] = self.k;
+        let [ox, oy, oz] = self.o;
         let [sx, sy, sz] = self.shear;
-        let (p, o): (&[f32; 3], &[f32; 3]) = (p.as_ref(), self.o.as_ref());
-        let z = p[kz] - o[kz];
-        (p[kx] - o[kx] + sx * z, p[ky] - o[ky] + sy * z, sz * z)
+        let row = |k: usize| F4::load(&tri.rows[k]);
+        let z = row(kz) - F4::splat(oz);
+        [
+            row(kx) - F4::splat(ox) + F4::splat(sx) * z,
+            row(ky) - F4::splat(oy) + F4::splat(sy) * z,
+            F4::splat(sz) * z,
+        ]
     }
 }
 
@@ -82,43 +119,53 @@ fn owns_edge(ax: f32, ay: f32, bx: f32, by: f32, positive: bool) -> bool {
     dy > 0.0 || (dy == 0.0 && dx > 0.0)
 }
 
+/// The lanes of the three vertices (the fourth is padding).
+const VERTICES: u32 = 0b111;
+
 /// Intersects the ray with triangle (p0, p1, p2); hits with 0 < t < t_max.
 /// Both faces are hit (no culling).
+///
+/// With the sheared vertices a = p0', b = p1', c = p2', the edge functions
+/// are U = c_x b_y − c_y b_x, V = a_x c_y − a_y c_x, W = b_x a_y − b_y a_x:
+/// lane i of the vertices' lanes combined with those of the next and the
+/// previous vertex gives the edge function opposite vertex i.
 #[inline(always)]
-pub fn intersect_triangle(r: &RayPrecomp, p: &[Vec3; 3], t_max: f32) -> Option<TriangleHit> {
+pub fn intersect_triangle(r: &RayPrecomp, tri: &Triangle, t_max: f32) -> Option<TriangleHit> {
     assert!(r.k.iter().all(|&k| k < 3)); // (once, for the indexing below)
-    let (ax, ay, az) = r.shear(&p[0]);
-    let (bx, by, bz) = r.shear(&p[1]);
-    let (cx, cy, cz) = r.shear(&p[2]);
-    let mut u = cx * by - cy * bx;
-    let mut v = ax * cy - ay * cx;
-    let mut w = bx * ay - by * ax;
+    let [x, y, z] = r.shear(tri);
+    let mut e = x.previous() * y.next() - y.previous() * x.next();
+    let zero = F4::splat(0.0);
     // The conditions below are combined with `&` and `|` rather than the
     // short-circuit operators: one hard-to-predict branch per decision.
-    if (u == 0.0) | (v == 0.0) | (w == 0.0) {
-        let e = |px: f32, py: f32, qx: f32, qy: f32| {
-            (px as f64 * qy as f64 - py as f64 * qx as f64) as f32
+    if e.eq(zero) & VERTICES != 0 {
+        let (x, y) = (x.to_array(), y.to_array());
+        let edge = |i: usize| {
+            let (p, q) = ((i + 2) % 3, (i + 1) % 3);
+            (x[p] as f64 * y[q] as f64 - y[p] as f64 * x[q] as f64) as f32
         };
-        u = e(cx, cy, bx, by);
-        v = e(ax, ay, cx, cy);
-        w = e(bx, by, ax, ay);
+        e = F4::load(&[edge(0), edge(1), edge(2), 0.0]);
     }
-    if ((u < 0.0) | (v < 0.0) | (w < 0.0)) & ((u > 0.0) | (v > 0.0) | (w > 0.0)) {
+    if (e.lt(zero) & VERTICES != 0) & (e.gt(zero) & VERTICES != 0) {
         return None;
     }
+    let [u, v, w, _] = e.to_array();
     let det = u + v + w;
-    if (u == 0.0) | (v == 0.0) | (w == 0.0) {
+    let (x, y) = (x.to_array(), y.to_array());
+    if e.eq(zero) & VERTICES != 0 {
         let pos = det > 0.0;
-        if (u == 0.0 && !owns_edge(bx, by, cx, cy, pos))
-            || (v == 0.0 && !owns_edge(cx, cy, ax, ay, pos))
-            || (w == 0.0 && !owns_edge(ax, ay, bx, by, pos))
-        {
+        // The edge opposite vertex i runs from vertex i + 1 to i + 2.
+        let owns = |i: usize| {
+            let (p, q) = ((i + 1) % 3, (i + 2) % 3);
+            owns_edge(x[p], y[p], x[q], y[q], pos)
+        };
+        if (u == 0.0 && !owns(0)) || (v == 0.0 && !owns(1)) || (w == 0.0 && !owns(2)) {
             return None;
         }
     }
     // 0 < t < t_max, compared as T = t · det against 0 and t_max · det
     // (false for det = 0).
-    let t_scaled = u * az + v * bz + w * cz;
+    let [tu, tv, tw, _] = (e * z).to_array();
+    let t_scaled = tu + tv + tw;
     let end = t_max * det;
     let ahead = ((det < 0.0) & (t_scaled < 0.0) & (t_scaled > end))
         | ((det > 0.0) & (t_scaled > 0.0) & (t_scaled < end));
@@ -130,9 +177,8 @@ pub fn intersect_triangle(r: &RayPrecomp, p: &[Vec3; 3], t_max: f32) -> Option<T
     // Reject hits whose t cannot be told from 0 under rounding: a ray that
     // starts on this very triangle (pbrt, 3rd ed., §3.9.6, with the bounds
     // γ_n of the sheared coordinates, edge functions and t).
-    let max_z = az.abs().max(bz.abs()).max(cz.abs());
-    let max_x = ax.abs().max(bx.abs()).max(cx.abs());
-    let max_y = ay.abs().max(by.abs()).max(cy.abs());
+    let largest = |c: [f32; 4]| c[0].abs().max(c[1].abs()).max(c[2].abs());
+    let (max_x, max_y, max_z) = (largest(x), largest(y), largest(z.to_array()));
     let delta_x = gamma(5) * (max_x + max_z);
     let delta_y = gamma(5) * (max_y + max_z);
     let delta_z = gamma(3) * max_z;
@@ -154,7 +200,11 @@ mod tests {
     use crate::test_support::Rng;
 
     fn hit(o: Vec3, d: Vec3, p: &[Vec3; 3]) -> Option<TriangleHit> {
-        intersect_triangle(&RayPrecomp::new(&Ray::new(o, d)), p, f32::INFINITY)
+        intersect_triangle(
+            &RayPrecomp::new(&Ray::new(o, d)),
+            &Triangle::new(*p),
+            f32::INFINITY,
+        )
     }
 
     #[test]
@@ -182,7 +232,7 @@ mod tests {
         assert!(hit(Vec3::new(0.6, 0.6, 0.0), -Vec3::Z, &p).is_none());
         assert!(hit(Vec3::new(0.25, 0.5, 0.0), Vec3::Z, &p).is_none());
         let r = RayPrecomp::new(&Ray::new(Vec3::new(0.25, 0.5, 0.0), -Vec3::Z));
-        assert!(intersect_triangle(&r, &p, 1.999).is_none());
+        assert!(intersect_triangle(&r, &Triangle::new(p), 1.999).is_none());
         // Parallel to the plane.
         assert!(hit(Vec3::new(-1.0, 0.2, -2.0), Vec3::X, &p).is_none());
     }
@@ -227,7 +277,8 @@ mod tests {
         }
         assert_eq!(edges.len(), 12);
         let mut rng = Rng::new(7);
-        let tri = |i: usize| [v[f[i][0]], v[f[i][1]], v[f[i][2]]];
+        let points = |i: usize| [v[f[i][0]], v[f[i][1]], v[f[i][2]]];
+        let tri = |i: usize| Triangle::new(points(i));
         for n in 0..20_000 {
             let (a, b, i, j) = edges[n % edges.len()];
             // A point on the edge (as exactly as f32 allows) and an origin
@@ -251,8 +302,8 @@ mod tests {
             // A ray that grazes the silhouette sees one face from the front
             // and one from behind: it may clip the edge (both) or pass it
             // (neither). Every other ray crosses into the mesh there.
-            let ni = (tri(i)[1] - tri(i)[0]).cross(tri(i)[2] - tri(i)[0]);
-            let nj = (tri(j)[1] - tri(j)[0]).cross(tri(j)[2] - tri(j)[0]);
+            let normal = |[a, b, c]: [Vec3; 3]| (b - a).cross(c - a);
+            let (ni, nj) = (normal(points(i)), normal(points(j)));
             let grazing = (ni.dot(d) > 0.0) != (nj.dot(d) > 0.0);
             if grazing {
                 assert_eq!(near(hi), near(hj), "ray {n}: edge ({a}, {b})");
@@ -282,8 +333,12 @@ mod tests {
                 let hits = fan
                     .iter()
                     .filter(|&&i| {
-                        intersect_triangle(&r, &[v[f[i][0]], v[f[i][1]], v[f[i][2]]], 1.5)
-                            .is_some_and(|h| (h.t - 1.0).abs() < 1e-3)
+                        intersect_triangle(
+                            &r,
+                            &Triangle::new([v[f[i][0]], v[f[i][1]], v[f[i][2]]]),
+                            1.5,
+                        )
+                        .is_some_and(|h| (h.t - 1.0).abs() < 1e-3)
                     })
                     .count();
                 assert_eq!(hits, 1, "vertex {vertex}, direction {dir}");

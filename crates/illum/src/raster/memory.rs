@@ -56,4 +56,6 @@ pub fn prefetch<T>(value: &T) {
         use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
         _mm_prefetch::<_MM_HINT_T0>(value as *const T as *const i8)
     };
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = value; // a hint only: nothing to do elsewhere
 }

@@ -295,7 +295,7 @@ impl Scene {
         for (g, obj) in objects.iter().enumerate() {
             match &obj.geometry {
                 Geometry::Mesh(m) => prims.extend((0..m.triangle_count()).map(|i| Primitive {
-                    shape: Shape::Triangle(m.triangle(i)),
+                    shape: Shape::Triangle(m.triangle(i).into()),
                     geometry: g as u32,
                     index: i as u32,
                 })),

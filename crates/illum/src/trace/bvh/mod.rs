@@ -10,13 +10,13 @@ mod traverse;
 
 use glam::Vec3;
 
-use crate::geometry::{Bounds3, Disk, Ray, RayPrecomp, Sphere, intersect_triangle};
+use crate::geometry::{Bounds3, Disk, Ray, RayPrecomp, Sphere, Triangle, intersect_triangle};
 
 /// The geometric shape of a primitive, stored by value in leaf order so that
 /// traversal touches contiguous memory.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Shape {
-    Triangle([Vec3; 3]),
+    Triangle(Triangle),
     Sphere(Sphere),
     Disk(Disk),
 }
@@ -33,7 +33,7 @@ pub struct Primitive {
 impl Primitive {
     pub fn bounds(&self) -> Bounds3 {
         match &self.shape {
-            Shape::Triangle(p) => Bounds3::from_points(p),
+            Shape::Triangle(t) => Bounds3::from_points(&t.points()),
             Shape::Sphere(s) => Bounds3 {
                 min: s.center - Vec3::splat(s.radius),
                 max: s.center + Vec3::splat(s.radius),
@@ -142,7 +142,7 @@ mod tests {
                     c + rng.vec3(-0.08, 0.08),
                 ];
                 Primitive {
-                    shape: Shape::Triangle(p),
+                    shape: Shape::Triangle(p.into()),
                     geometry: 0,
                     index: i as u32,
                 }
@@ -203,7 +203,7 @@ mod tests {
         let p = [Vec3::ZERO, Vec3::X, Vec3::Y];
         let prims: Vec<Primitive> = (0..1000)
             .map(|i| Primitive {
-                shape: Shape::Triangle(p),
+                shape: Shape::Triangle(p.into()),
                 geometry: 0,
                 index: i,
             })

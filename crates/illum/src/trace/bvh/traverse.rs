@@ -292,7 +292,7 @@ mod tests {
                 let c = rng.vec3(-1.0, 1.0);
                 let p = [0; 3].map(|_| c + rng.vec3(-0.1, 0.1));
                 Primitive {
-                    shape: Shape::Triangle(p),
+                    shape: Shape::Triangle(p.into()),
                     geometry: 0,
                     index: i,
                 }
