@@ -45,6 +45,17 @@ impl From<[Vec3; 3]> for Triangle {
     }
 }
 
+/// A coordinate axis: an index the compiler knows to be below 3.
+#[derive(Clone, Copy, Debug)]
+#[repr(u8)]
+enum Axis {
+    X,
+    Y,
+    Z,
+}
+
+const AXES: [Axis; 3] = [Axis::X, Axis::Y, Axis::Z];
+
 /// Per-ray constants of the watertight test: the axis permutation
 /// (kx, ky, kz) and the shear (Sx, Sy, Sz) that map a point p relative to
 /// the origin to its sheared coordinates x' = p_kx − Sx p_kz,
@@ -52,7 +63,7 @@ impl From<[Vec3; 3]> for Triangle {
 #[derive(Clone, Copy, Debug)]
 pub struct RayPrecomp {
     /// The permutation (kx, ky, kz).
-    k: [usize; 3],
+    k: [Axis; 3],
     /// The origin's coordinates o_kx, o_ky, o_kz.
     o: [f32; 3],
     /// −Sx, −Sy and Sz: x' = p_kx + (−Sx) p_kz, y' = p_ky + (−Sy) p_kz,
@@ -74,7 +85,7 @@ impl RayPrecomp {
         let swap = (dz < 0.0) as usize;
         let (kx, ky) = ((kz + 1 + swap) % 3, (kz + 2 - swap) % 3);
         Self {
-            k: [kx, ky, kz],
+            k: [AXES[kx], AXES[ky], AXES[kz]],
             o: [o[kx], o[ky], o[kz]],
             shear: [-(d[kx] / dz), -(d[ky] / dz), 1.0 / dz],
         }
@@ -87,7 +98,7 @@ impl RayPrecomp {
         let [kx, ky, kz] = self.k;
         let [ox, oy, oz] = self.o;
         let [sx, sy, sz] = self.shear;
-        let row = |k: usize| F4::load(&tri.rows[k]);
+        let row = |k: Axis| F4::load(&tri.rows[k as usize]);
         let z = row(kz) - F4::splat(oz);
         [
             row(kx) - F4::splat(ox) + F4::splat(sx) * z,
@@ -131,7 +142,6 @@ const VERTICES: u32 = 0b111;
 /// previous vertex gives the edge function opposite vertex i.
 #[inline(always)]
 pub fn intersect_triangle(r: &RayPrecomp, tri: &Triangle, t_max: f32) -> Option<TriangleHit> {
-    assert!(r.k.iter().all(|&k| k < 3)); // (once, for the indexing below)
     let [x, y, z] = r.shear(tri);
     let mut e = x.previous() * y.next() - y.previous() * x.next();
     let zero = F4::splat(0.0);

@@ -25,20 +25,26 @@ const ROBUST_FAR: f32 = 1.0 + 2.0 * (3.0 * f32::EPSILON * 0.5) / (1.0 - 3.0 * f3
 struct RayBox {
     o: [f32; 3],
     inv: [f32; 3],
-    /// Row of `Node::bounds` holding the near plane per axis (the far plane
-    /// is the other of min/max).
-    near: [usize; 3],
+    /// Per axis, whether the near plane is the max plane (d < 0).
+    from_max: [bool; 3],
 }
 
 impl RayBox {
     fn new(ray: &Ray) -> Self {
         let inv = ray.d.recip();
-        let row = |axis: usize| if inv[axis] < 0.0 { axis + 3 } else { axis };
         Self {
             o: ray.o.into(),
             inv: inv.into(),
-            near: [row(0), row(1), row(2)],
+            from_max: [inv.x < 0.0, inv.y < 0.0, inv.z < 0.0],
         }
+    }
+
+    /// The rows of `Node::bounds` holding the near and the far plane of
+    /// `axis` (min rows 0–2, max rows 3–5).
+    #[inline(always)]
+    fn rows(&self, axis: usize) -> (usize, usize) {
+        let max = self.from_max[axis] as usize;
+        (axis + 3 * max, axis + 3 * (1 - max))
     }
 
     /// Entry distances of the ray into the child boxes (0 inside), and the
@@ -48,8 +54,8 @@ impl RayBox {
         let mut t0 = [0.0f32; WIDTH];
         let mut t1 = [t_max; WIDTH];
         for axis in 0..3 {
-            let near = &n.bounds[self.near[axis]];
-            let far = &n.bounds[(self.near[axis] + 3) % 6];
+            let (near, far) = self.rows(axis);
+            let (near, far) = (&n.bounds[near], &n.bounds[far]);
             let (o, inv) = (self.o[axis], self.inv[axis]);
             for i in 0..WIDTH {
                 let a = (near[i] - o) * inv;
@@ -78,8 +84,8 @@ impl RayBox {
             unsafe { _mm256_loadu_ps(row.as_ptr()) }
         };
         for axis in 0..3 {
-            let near = load(&n.bounds[self.near[axis]]);
-            let far = load(&n.bounds[(self.near[axis] + 3) % 6]);
+            let (near, far) = self.rows(axis);
+            let (near, far) = (load(&n.bounds[near]), load(&n.bounds[far]));
             let (o, inv) = (_mm256_set1_ps(self.o[axis]), _mm256_set1_ps(self.inv[axis]));
             let a = _mm256_mul_ps(_mm256_sub_ps(near, o), inv);
             let b = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(far, o), inv), robust);
