@@ -56,6 +56,13 @@ enum Axis {
 
 const AXES: [Axis; 3] = [Axis::X, Axis::Y, Axis::Z];
 
+/// (kx, ky) for each kz: the two axes after kz in cyclic order, swapped
+/// in the second row (kx = kz + 1 + swap, ky = kz + 2 − swap, modulo 3).
+const NEXT_TWO: [[[Axis; 2]; 3]; 2] = {
+    use Axis::*;
+    [[[Y, Z], [Z, X], [X, Y]], [[Z, Y], [X, Z], [Y, X]]]
+};
+
 /// Per-ray constants of the watertight test: the axis permutation
 /// (kx, ky, kz) and the shear (Sx, Sy, Sz) that map a point p relative to
 /// the origin to its sheared coordinates x' = p_kx − Sx p_kz,
@@ -82,10 +89,11 @@ impl RayPrecomp {
         let (d, o) = (ray.d.to_array(), ray.o.to_array());
         let dz = d[kz];
         // Keep the winding of the sheared triangle: swap kx, ky if d_kz < 0.
-        let swap = (dz < 0.0) as usize;
-        let (kx, ky) = ((kz + 1 + swap) % 3, (kz + 2 - swap) % 3);
+        let [kx, ky] = NEXT_TWO[(dz < 0.0) as usize][kz];
+        let k = [kx, ky, AXES[kz]];
+        let (kx, ky) = (kx as usize, ky as usize);
         Self {
-            k: [AXES[kx], AXES[ky], AXES[kz]],
+            k,
             o: [o[kx], o[ky], o[kz]],
             shear: [-(d[kx] / dz), -(d[ky] / dz), 1.0 / dz],
         }
