@@ -47,6 +47,7 @@ impl Mesh {
     /// The shading normal at barycentric weights `b` of triangle `i`, whose
     /// face normal is `face`: the interpolated vertex normal where the mesh
     /// has them, else the face normal.
+    #[inline]
     pub fn shading_normal(&self, i: usize, b: [f32; 3], face: Vec3) -> Vec3 {
         match &self.normals {
             Some(n) => {
