@@ -58,6 +58,24 @@ impl F4 {
         Self(unsafe { _mm_shuffle_ps::<0b11_01_00_10>(self.0, self.0) })
     }
 
+    /// Lane 0.
+    #[inline(always)]
+    pub fn first(self) -> f32 {
+        unsafe { _mm_cvtss_f32(self.0) }
+    }
+
+    /// |a| per lane.
+    #[inline(always)]
+    pub fn abs(self) -> Self {
+        Self(unsafe { _mm_andnot_ps(_mm_set1_ps(-0.0), self.0) })
+    }
+
+    /// The larger of the two per lane (for numbers; with a NaN, `o`).
+    #[inline(always)]
+    pub fn max(self, o: Self) -> Self {
+        Self(unsafe { _mm_max_ps(self.0, o.0) })
+    }
+
     /// The lanes where self < o, as bits (NaN compares false).
     #[inline(always)]
     pub fn lt(self, o: Self) -> u32 {
@@ -106,6 +124,30 @@ impl F4 {
     pub fn previous(self) -> Self {
         let a = self.0;
         Self([a[2], a[0], a[1], a[3]])
+    }
+
+    /// Lane 0.
+    #[inline(always)]
+    pub fn first(self) -> f32 {
+        self.0[0]
+    }
+
+    /// |a| per lane.
+    #[inline(always)]
+    pub fn abs(self) -> Self {
+        Self(self.0.map(f32::abs))
+    }
+
+    /// The larger of the two per lane (for numbers; with a NaN, `o`).
+    #[inline(always)]
+    pub fn max(self, o: Self) -> Self {
+        Self(std::array::from_fn(|i| {
+            if self.0[i] > o.0[i] {
+                self.0[i]
+            } else {
+                o.0[i]
+            }
+        }))
     }
 
     /// The lanes where self < o, as bits (NaN compares false).
@@ -168,6 +210,10 @@ mod tests {
             assert_eq!(bits(got), bits(std::array::from_fn(|i| op(a[i], b[i]))));
         }
         assert_eq!(bits(F4::splat(2.5).to_array()), bits([2.5; 4]));
+        assert_eq!(bits(y.abs().to_array()), bits(b.map(f32::abs)));
+        assert_eq!(x.first().to_bits(), a[0].to_bits());
+        // The larger number; with a NaN in a lane, the second operand.
+        assert_eq!(bits(x.max(y).to_array()), bits([1.5, 0.0, 2.0, 3.0e-39]));
         assert_eq!(bits(x.next().to_array()), bits([a[1], a[2], a[0], a[3]]));
         assert_eq!(
             bits(x.previous().to_array()),

@@ -168,8 +168,8 @@ pub fn intersect_triangle(r: &RayPrecomp, tri: &Triangle, t_max: f32) -> Option<
     }
     let [u, v, w, _] = e.to_array();
     let det = u + v + w;
-    let (x, y) = (x.to_array(), y.to_array());
     if e.eq(zero) & VERTICES != 0 {
+        let (x, y) = (x.to_array(), y.to_array());
         let pos = det > 0.0;
         // The edge opposite vertex i runs from vertex i + 1 to i + 2.
         let owns = |i: usize| {
@@ -195,13 +195,17 @@ pub fn intersect_triangle(r: &RayPrecomp, tri: &Triangle, t_max: f32) -> Option<
     // Reject hits whose t cannot be told from 0 under rounding: a ray that
     // starts on this very triangle (pbrt, 3rd ed., §3.9.6, with the bounds
     // γ_n of the sheared coordinates, edge functions and t).
-    let largest = |c: [f32; 4]| c[0].abs().max(c[1].abs()).max(c[2].abs());
-    let (max_x, max_y, max_z) = (largest(x), largest(y), largest(z.to_array()));
+    // (No NaN gets this far: it would have made det or T NaN.)
+    let largest = |c: F4| {
+        let a = c.abs();
+        a.max(a.next()).max(a.previous()).first()
+    };
+    let (max_x, max_y, max_z) = (largest(x), largest(y), largest(z));
     let delta_x = gamma(5) * (max_x + max_z);
     let delta_y = gamma(5) * (max_y + max_z);
     let delta_z = gamma(3) * max_z;
     let delta_e = 2.0 * (gamma(2) * max_x * max_y + delta_y * max_x + delta_x * max_y);
-    let max_e = u.abs().max(v.abs()).max(w.abs());
+    let max_e = largest(e);
     let delta_t = 3.0 * (gamma(3) * max_e * max_z + delta_e * max_z + delta_z * max_e) * inv.abs();
     if t <= delta_t {
         return None;
