@@ -94,8 +94,10 @@ struct Vertices {
     ng: V3,
     ns: V3,
     wo: V3,
+    /// The bound on the error of p.
+    p_error: V3,
     /// Where rays leave the vertex.
-    origin: [Vec3; N],
+    origin: V3,
     /// The Lambert reflectance ρ / π per channel.
     f: [Lanes; 3],
 }
@@ -210,10 +212,16 @@ fn arrive_all(
         v.ng.set(i, ng);
         v.ns.set(i, ns);
         v.wo.set(i, wo);
-        v.origin[i] = offset_ray_origin(it.p, it.p_error, ng);
+        v.p_error.set(i, it.p_error);
         for (c, rho) in [rho.r, rho.g, rho.b].into_iter().enumerate() {
             v.f[c][i] = rho * FRAC_1_PI;
         }
+    }
+    // In a loop of its own, so that it runs in vector lanes (idle lanes
+    // hold zeros, which it leaves as they are).
+    for i in 0..N {
+        let o = offset_ray_origin(v.p.get(i), v.p_error.get(i), v.ng.get(i));
+        v.origin.set(i, o);
     }
     v
 }
@@ -381,7 +389,7 @@ fn add_terms(
             continue;
         }
         rays.0 += 1;
-        let shadow = Ray::new(v.origin[i], s.wi.get(i));
+        let shadow = Ray::new(v.origin.get(i), s.wi.get(i));
         if !scene.occluded(&shadow, s.distance[i] * SHADOW_END) {
             direct[i] += Spectrum::new(term[0][i], term[1][i], term[2][i]);
         }
@@ -443,7 +451,7 @@ fn brdf_sample(
             survives_roulette(scene, path, lane.depth, &mut lane.sampler)
         };
         if goes_on {
-            lane.path.ray = Ray::new(v.origin[i], next.get(i));
+            lane.path.ray = Ray::new(v.origin.get(i), next.get(i));
             lane.depth += 1;
         } else {
             finish(slot, done);
