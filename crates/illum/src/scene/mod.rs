@@ -371,6 +371,7 @@ impl Scene {
     }
 
     /// The closest surface point on the ray with 0 < t < t_max.
+    #[inline]
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Interaction> {
         let hit = self.bvh.intersect(ray, t_max)?;
         let obj = &self.objects[hit.geometry as usize];
@@ -411,6 +412,7 @@ impl Scene {
     }
 
     /// Whether anything blocks the segment o + t·d, 0 < t < t_max.
+    #[inline]
     pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
         self.bvh.occluded(ray, t_max)
     }

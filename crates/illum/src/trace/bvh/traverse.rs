@@ -146,6 +146,7 @@ impl<T: Copy> Stack<T> {
 
 impl Bvh {
     /// The closest hit with 0 < t < t_max.
+    #[inline]
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
@@ -156,6 +157,7 @@ impl Bvh {
     }
 
     /// Whether anything lies on the ray with 0 < t < t_max (shadow rays).
+    #[inline]
     pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
@@ -169,6 +171,7 @@ impl Bvh {
     /// one register (the same bits: no fused or approximate instructions).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
+    #[inline]
     fn intersect_wide(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
         self.intersect_in(ray, t_max, |rb, n, t| rb.hits_avx2(n, t))
     }
@@ -176,6 +179,7 @@ impl Bvh {
     /// [`Bvh::occluded`] compiled for AVX2.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
+    #[inline]
     fn occluded_wide(&self, ray: &Ray, t_max: f32) -> bool {
         self.occluded_in(ray, t_max, |rb, n, t| rb.hits_avx2(n, t))
     }
