@@ -83,6 +83,7 @@ fn grid(n: u32) -> (u32, u32) {
 
 /// Sample `s` of `count` correlated multi-jittered points in [0, 1)² for
 /// pattern `p` (one pattern per pixel).
+#[inline]
 pub fn multi_jitter(s: u32, count: u32, p: u32) -> Vec2 {
     let (m, n) = grid(count);
     let s = permute(s, count, p.wrapping_mul(0x51ED_270B));
