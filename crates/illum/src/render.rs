@@ -307,9 +307,12 @@ fn render_tile_in_lanes(
     samples: std::ops::Range<u32>,
     tile: &mut Film,
 ) -> (u64, u64) {
-    let jobs: Vec<(u32, u32, u32)> = tile_pixels(tile, samples)
-        .flat_map(|(tx, ty, samples)| samples.map(move |s| (tx, ty, s)))
-        .collect();
+    // (A plain loop into a vector of the right size: collecting the
+    // flattened iterator grew it step by step.)
+    let mut jobs = Vec::with_capacity(tile.width as usize * tile.height as usize * samples.len());
+    for (tx, ty, samples) in tile_pixels(tile, samples) {
+        jobs.extend(samples.map(|s| (tx, ty, s)));
+    }
     let start = |job: usize| {
         let (tx, ty, s) = jobs[job];
         camera_sample(scene, x0 + tx, y0 + ty, s)
