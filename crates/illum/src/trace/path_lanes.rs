@@ -263,6 +263,7 @@ struct LightSamples {
 /// A sample of the area light of triangles `light` at each live vertex, as
 /// `AreaLight::sample_li` draws it: the triangle one lane at a time, the
 /// point on it and the direction in lanes.
+#[inline(always)]
 fn triangle_samples(
     light: &AreaLight,
     v: &Vertices,
@@ -347,6 +348,7 @@ fn other_samples(light: &Source, v: &Vertices, lanes: &mut [Option<Lane>; N]) ->
 /// Adds each lane's light sample term f_r L cos θ w / p (as
 /// `shade::light_term`: w the power heuristic against the BRDF's density
 /// if `weighted`, else 1) to `direct`, if its shadow ray is clear.
+#[inline(always)]
 fn add_terms(
     scene: &Scene,
     v: &Vertices,
