@@ -3,226 +3,259 @@
 //! ray–triangle test. Every operation is exactly IEEE, lane by lane, so a
 //! lane holds the bits the same scalar operation gives. On x86-64 the
 //! lanes are an `__m128` (SSE is part of the baseline instruction set);
-//! elsewhere a plain array.
-
-use std::ops::{Add, Mul, Sub};
-
-#[cfg(target_arch = "x86_64")]
-use std::arch::x86_64::*;
+//! elsewhere a plain array (also built for the tests on x86-64, which
+//! check both against the scalar operations).
 
 #[cfg(target_arch = "x86_64")]
-#[derive(Clone, Copy)]
-pub struct F4(__m128);
+pub use sse::F4;
 
 #[cfg(not(target_arch = "x86_64"))]
-#[derive(Clone, Copy)]
-pub struct F4([f32; 4]);
-
-/// The lanes of the `f` comparison that hold, as bits 0–3.
-#[cfg(not(target_arch = "x86_64"))]
-fn mask(a: [f32; 4], b: [f32; 4], f: impl Fn(f32, f32) -> bool) -> u32 {
-    (0..4).fold(0, |m, i| m | (f(a[i], b[i]) as u32) << i)
-}
+pub use portable::F4;
 
 #[cfg(target_arch = "x86_64")]
-impl F4 {
-    #[inline(always)]
-    pub fn load(v: &[f32; 4]) -> Self {
-        // SAFETY: `v` holds four f32 values.
-        Self(unsafe { _mm_loadu_ps(v.as_ptr()) })
-    }
+mod sse {
+    use std::arch::x86_64::*;
+    use std::ops::{Add, Mul, Sub};
 
-    #[inline(always)]
-    pub fn splat(v: f32) -> Self {
-        // SAFETY (here and below): SSE is part of every x86-64 processor.
-        Self(unsafe { _mm_set1_ps(v) })
-    }
+    #[derive(Clone, Copy)]
+    pub struct F4(__m128);
 
-    #[inline(always)]
-    pub fn to_array(self) -> [f32; 4] {
-        let mut a = [0.0; 4];
-        // SAFETY: `a` holds four f32 values.
-        unsafe { _mm_storeu_ps(a.as_mut_ptr(), self.0) };
-        a
-    }
-
-    /// (a1, a2, a0, a3): each of the first three lanes takes the next one's value.
-    #[inline(always)]
-    pub fn next(self) -> Self {
-        Self(unsafe { _mm_shuffle_ps::<0b11_00_10_01>(self.0, self.0) })
-    }
-
-    /// (a2, a0, a1, a3): each of the first three lanes takes the previous one's value.
-    #[inline(always)]
-    pub fn previous(self) -> Self {
-        Self(unsafe { _mm_shuffle_ps::<0b11_01_00_10>(self.0, self.0) })
-    }
-
-    /// Lane 0.
-    #[inline(always)]
-    pub fn first(self) -> f32 {
-        unsafe { _mm_cvtss_f32(self.0) }
-    }
-
-    /// |a| per lane.
-    #[inline(always)]
-    pub fn abs(self) -> Self {
-        Self(unsafe { _mm_andnot_ps(_mm_set1_ps(-0.0), self.0) })
-    }
-
-    /// The larger of the two per lane (for numbers; with a NaN, `o`).
-    #[inline(always)]
-    pub fn max(self, o: Self) -> Self {
-        Self(unsafe { _mm_max_ps(self.0, o.0) })
-    }
-
-    /// The lanes where self < o, as bits (NaN compares false).
-    #[inline(always)]
-    pub fn lt(self, o: Self) -> u32 {
-        unsafe { _mm_movemask_ps(_mm_cmplt_ps(self.0, o.0)) as u32 }
-    }
-
-    /// The lanes where self > o, as bits (NaN compares false).
-    #[inline(always)]
-    pub fn gt(self, o: Self) -> u32 {
-        unsafe { _mm_movemask_ps(_mm_cmpgt_ps(self.0, o.0)) as u32 }
-    }
-
-    /// The lanes where self == o, as bits (NaN compares false).
-    #[inline(always)]
-    pub fn eq(self, o: Self) -> u32 {
-        unsafe { _mm_movemask_ps(_mm_cmpeq_ps(self.0, o.0)) as u32 }
-    }
-}
-
-#[cfg(not(target_arch = "x86_64"))]
-impl F4 {
-    #[inline(always)]
-    pub fn load(v: &[f32; 4]) -> Self {
-        Self(*v)
-    }
-
-    #[inline(always)]
-    pub fn splat(v: f32) -> Self {
-        Self([v; 4])
-    }
-
-    #[inline(always)]
-    pub fn to_array(self) -> [f32; 4] {
-        self.0
-    }
-
-    /// (a1, a2, a0, a3): each of the first three lanes takes the next one's value.
-    #[inline(always)]
-    pub fn next(self) -> Self {
-        let a = self.0;
-        Self([a[1], a[2], a[0], a[3]])
-    }
-
-    /// (a2, a0, a1, a3): each of the first three lanes takes the previous one's value.
-    #[inline(always)]
-    pub fn previous(self) -> Self {
-        let a = self.0;
-        Self([a[2], a[0], a[1], a[3]])
-    }
-
-    /// Lane 0.
-    #[inline(always)]
-    pub fn first(self) -> f32 {
-        self.0[0]
-    }
-
-    /// |a| per lane.
-    #[inline(always)]
-    pub fn abs(self) -> Self {
-        Self(self.0.map(f32::abs))
-    }
-
-    /// The larger of the two per lane (for numbers; with a NaN, `o`).
-    #[inline(always)]
-    pub fn max(self, o: Self) -> Self {
-        Self(std::array::from_fn(|i| {
-            if self.0[i] > o.0[i] {
-                self.0[i]
-            } else {
-                o.0[i]
-            }
-        }))
-    }
-
-    /// The lanes where self < o, as bits (NaN compares false).
-    #[inline(always)]
-    pub fn lt(self, o: Self) -> u32 {
-        mask(self.0, o.0, |a, b| a < b)
-    }
-
-    /// The lanes where self > o, as bits (NaN compares false).
-    #[inline(always)]
-    pub fn gt(self, o: Self) -> u32 {
-        mask(self.0, o.0, |a, b| a > b)
-    }
-
-    /// The lanes where self == o, as bits (NaN compares false).
-    #[inline(always)]
-    pub fn eq(self, o: Self) -> u32 {
-        mask(self.0, o.0, |a, b| a == b)
-    }
-}
-
-macro_rules! lane_op {
-    ($trait:ident, $f:ident, $sse:ident, $op:tt) => {
-        impl $trait for F4 {
-            type Output = Self;
-            #[inline(always)]
-            fn $f(self, o: Self) -> Self {
-                #[cfg(target_arch = "x86_64")]
-                // SAFETY: SSE is part of every x86-64 processor.
-                return Self(unsafe { $sse(self.0, o.0) });
-                #[cfg(not(target_arch = "x86_64"))]
-                return Self(std::array::from_fn(|i| self.0[i] $op o.0[i]));
-            }
+    impl F4 {
+        #[inline(always)]
+        pub fn load(v: &[f32; 4]) -> Self {
+            // SAFETY: `v` holds four f32 values.
+            Self(unsafe { _mm_loadu_ps(v.as_ptr()) })
         }
-    };
+
+        #[inline(always)]
+        pub fn splat(v: f32) -> Self {
+            // SAFETY (here and below): SSE is part of every x86-64 processor.
+            Self(unsafe { _mm_set1_ps(v) })
+        }
+
+        #[inline(always)]
+        pub fn to_array(self) -> [f32; 4] {
+            let mut a = [0.0; 4];
+            // SAFETY: `a` holds four f32 values.
+            unsafe { _mm_storeu_ps(a.as_mut_ptr(), self.0) };
+            a
+        }
+
+        /// (a1, a2, a0, a3): each of the first three lanes takes the next one's value.
+        #[inline(always)]
+        pub fn next(self) -> Self {
+            Self(unsafe { _mm_shuffle_ps::<0b11_00_10_01>(self.0, self.0) })
+        }
+
+        /// (a2, a0, a1, a3): each of the first three lanes takes the previous one's value.
+        #[inline(always)]
+        pub fn previous(self) -> Self {
+            Self(unsafe { _mm_shuffle_ps::<0b11_01_00_10>(self.0, self.0) })
+        }
+
+        /// Lane 0.
+        #[inline(always)]
+        pub fn first(self) -> f32 {
+            unsafe { _mm_cvtss_f32(self.0) }
+        }
+
+        /// |a| per lane.
+        #[inline(always)]
+        pub fn abs(self) -> Self {
+            Self(unsafe { _mm_andnot_ps(_mm_set1_ps(-0.0), self.0) })
+        }
+
+        /// The larger of the two per lane (for numbers; with a NaN, `o`).
+        #[inline(always)]
+        pub fn max(self, o: Self) -> Self {
+            Self(unsafe { _mm_max_ps(self.0, o.0) })
+        }
+
+        /// The lanes where self < o, as bits (NaN compares false).
+        #[inline(always)]
+        pub fn lt(self, o: Self) -> u32 {
+            unsafe { _mm_movemask_ps(_mm_cmplt_ps(self.0, o.0)) as u32 }
+        }
+
+        /// The lanes where self > o, as bits (NaN compares false).
+        #[inline(always)]
+        pub fn gt(self, o: Self) -> u32 {
+            unsafe { _mm_movemask_ps(_mm_cmpgt_ps(self.0, o.0)) as u32 }
+        }
+
+        /// The lanes where self == o, as bits (NaN compares false).
+        #[inline(always)]
+        pub fn eq(self, o: Self) -> u32 {
+            unsafe { _mm_movemask_ps(_mm_cmpeq_ps(self.0, o.0)) as u32 }
+        }
+    }
+
+    macro_rules! lane_op {
+        ($trait:ident, $f:ident, $sse:ident) => {
+            impl $trait for F4 {
+                type Output = Self;
+                #[inline(always)]
+                fn $f(self, o: Self) -> Self {
+                    // SAFETY: SSE is part of every x86-64 processor.
+                    Self(unsafe { $sse(self.0, o.0) })
+                }
+            }
+        };
+    }
+
+    lane_op!(Add, add, _mm_add_ps);
+    lane_op!(Sub, sub, _mm_sub_ps);
+    lane_op!(Mul, mul, _mm_mul_ps);
 }
 
-lane_op!(Add, add, _mm_add_ps, +);
-lane_op!(Sub, sub, _mm_sub_ps, -);
-lane_op!(Mul, mul, _mm_mul_ps, *);
+#[cfg(any(test, not(target_arch = "x86_64")))]
+mod portable {
+    use std::ops::{Add, Mul, Sub};
+
+    #[derive(Clone, Copy)]
+    pub struct F4([f32; 4]);
+
+    /// The lanes of the `f` comparison that hold, as bits 0–3.
+    fn mask(a: [f32; 4], b: [f32; 4], f: impl Fn(f32, f32) -> bool) -> u32 {
+        (0..4).fold(0, |m, i| m | (f(a[i], b[i]) as u32) << i)
+    }
+
+    impl F4 {
+        #[inline(always)]
+        pub fn load(v: &[f32; 4]) -> Self {
+            Self(*v)
+        }
+
+        #[inline(always)]
+        pub fn splat(v: f32) -> Self {
+            Self([v; 4])
+        }
+
+        #[inline(always)]
+        pub fn to_array(self) -> [f32; 4] {
+            self.0
+        }
+
+        /// (a1, a2, a0, a3): each of the first three lanes takes the next one's value.
+        #[inline(always)]
+        pub fn next(self) -> Self {
+            let a = self.0;
+            Self([a[1], a[2], a[0], a[3]])
+        }
+
+        /// (a2, a0, a1, a3): each of the first three lanes takes the previous one's value.
+        #[inline(always)]
+        pub fn previous(self) -> Self {
+            let a = self.0;
+            Self([a[2], a[0], a[1], a[3]])
+        }
+
+        /// Lane 0.
+        #[inline(always)]
+        pub fn first(self) -> f32 {
+            self.0[0]
+        }
+
+        /// |a| per lane.
+        #[inline(always)]
+        pub fn abs(self) -> Self {
+            Self(self.0.map(f32::abs))
+        }
+
+        /// The larger of the two per lane (for numbers; with a NaN, `o`).
+        #[inline(always)]
+        pub fn max(self, o: Self) -> Self {
+            Self(std::array::from_fn(|i| {
+                if self.0[i] > o.0[i] {
+                    self.0[i]
+                } else {
+                    o.0[i]
+                }
+            }))
+        }
+
+        /// The lanes where self < o, as bits (NaN compares false).
+        #[inline(always)]
+        pub fn lt(self, o: Self) -> u32 {
+            mask(self.0, o.0, |a, b| a < b)
+        }
+
+        /// The lanes where self > o, as bits (NaN compares false).
+        #[inline(always)]
+        pub fn gt(self, o: Self) -> u32 {
+            mask(self.0, o.0, |a, b| a > b)
+        }
+
+        /// The lanes where self == o, as bits (NaN compares false).
+        #[inline(always)]
+        pub fn eq(self, o: Self) -> u32 {
+            mask(self.0, o.0, |a, b| a == b)
+        }
+    }
+
+    macro_rules! lane_op {
+        ($trait:ident, $f:ident, $op:tt) => {
+            impl $trait for F4 {
+                type Output = Self;
+                #[inline(always)]
+                fn $f(self, o: Self) -> Self {
+                    Self(std::array::from_fn(|i| self.0[i] $op o.0[i]))
+                }
+            }
+        };
+    }
+
+    lane_op!(Add, add, +);
+    lane_op!(Sub, sub, -);
+    lane_op!(Mul, mul, *);
+}
 
 #[cfg(test)]
 mod tests {
-    use super::*;
-
-    #[test]
-    fn lanes_give_the_scalar_operations_bits() {
-        let a = [1.5f32, -0.0, f32::NAN, 3.0e-39];
-        let b = [0.1f32, 0.0, 2.0, -7.25];
-        let (x, y) = (F4::load(&a), F4::load(&b));
-        let bits = |v: [f32; 4]| v.map(f32::to_bits);
-        for (got, op) in [
-            (
-                (x + y).to_array(),
-                (|p: f32, q: f32| p + q) as fn(f32, f32) -> f32,
-            ),
-            ((x - y).to_array(), |p, q| p - q),
-            ((x * y).to_array(), |p, q| p * q),
-        ] {
-            assert_eq!(bits(got), bits(std::array::from_fn(|i| op(a[i], b[i]))));
-        }
-        assert_eq!(bits(F4::splat(2.5).to_array()), bits([2.5; 4]));
-        assert_eq!(bits(y.abs().to_array()), bits(b.map(f32::abs)));
-        assert_eq!(x.first().to_bits(), a[0].to_bits());
-        // The larger number; with a NaN in a lane, the second operand.
-        assert_eq!(bits(x.max(y).to_array()), bits([1.5, 0.0, 2.0, 3.0e-39]));
-        assert_eq!(bits(x.next().to_array()), bits([a[1], a[2], a[0], a[3]]));
-        assert_eq!(
-            bits(x.previous().to_array()),
-            bits([a[2], a[0], a[1], a[3]])
-        );
-        // 1.5 > 0.1; −0 == 0; NaN compares false; 3e-39 > −7.25.
-        assert_eq!(x.lt(y), 0b0000);
-        assert_eq!(x.gt(y), 0b1001);
-        assert_eq!(x.eq(y), 0b0010);
-        assert_eq!(y.lt(x), 0b1001);
+    /// A test of one implementation of the lanes against the scalar
+    /// operations, bit for bit.
+    macro_rules! lanes_test {
+        ($name:ident, $lanes:ty) => {
+            #[test]
+            fn $name() {
+                type F4 = $lanes;
+                let a = [1.5f32, -0.0, f32::NAN, 3.0e-39];
+                let b = [0.1f32, 0.0, 2.0, -7.25];
+                let (x, y) = (F4::load(&a), F4::load(&b));
+                let bits = |v: [f32; 4]| v.map(f32::to_bits);
+                for (got, op) in [
+                    (
+                        (x + y).to_array(),
+                        (|p: f32, q: f32| p + q) as fn(f32, f32) -> f32,
+                    ),
+                    ((x - y).to_array(), |p, q| p - q),
+                    ((x * y).to_array(), |p, q| p * q),
+                ] {
+                    assert_eq!(bits(got), bits(std::array::from_fn(|i| op(a[i], b[i]))));
+                }
+                assert_eq!(bits(F4::splat(2.5).to_array()), bits([2.5; 4]));
+                assert_eq!(bits(y.abs().to_array()), bits(b.map(f32::abs)));
+                assert_eq!(x.first().to_bits(), a[0].to_bits());
+                // The larger number; with a NaN in a lane, the second operand.
+                assert_eq!(bits(x.max(y).to_array()), bits([1.5, 0.0, 2.0, 3.0e-39]));
+                assert_eq!(bits(x.next().to_array()), bits([a[1], a[2], a[0], a[3]]));
+                assert_eq!(
+                    bits(x.previous().to_array()),
+                    bits([a[2], a[0], a[1], a[3]])
+                );
+                // 1.5 > 0.1; −0 == 0; NaN compares false; 3e-39 > −7.25.
+                assert_eq!(x.lt(y), 0b0000);
+                assert_eq!(x.gt(y), 0b1001);
+                assert_eq!(x.eq(y), 0b0010);
+                assert_eq!(y.lt(x), 0b1001);
+            }
+        };
     }
+
+    #[cfg(target_arch = "x86_64")]
+    lanes_test!(sse_lanes_give_the_scalar_operations_bits, super::sse::F4);
+    lanes_test!(
+        portable_lanes_give_the_scalar_operations_bits,
+        super::portable::F4
+    );
 }
