@@ -155,20 +155,24 @@ pub fn intersect_triangle(r: &RayPrecomp, tri: &Triangle, t_max: f32) -> Option<
     let zero = F4::splat(0.0);
     // The conditions below are combined with `&` and `|` rather than the
     // short-circuit operators: one hard-to-predict branch per decision.
-    if e.eq(zero) & VERTICES != 0 {
+    // The lanes whose edge function is exactly zero (a ray through an edge
+    // or a vertex, or one to be recomputed more precisely).
+    let mut zeros = e.eq(zero) & VERTICES;
+    if zeros != 0 {
         let (x, y) = (x.to_array(), y.to_array());
         let edge = |i: usize| {
             let (p, q) = ((i + 2) % 3, (i + 1) % 3);
             (x[p] as f64 * y[q] as f64 - y[p] as f64 * x[q] as f64) as f32
         };
         e = F4::load(&[edge(0), edge(1), edge(2), 0.0]);
+        zeros = e.eq(zero) & VERTICES;
     }
     if (e.lt(zero) & VERTICES != 0) & (e.gt(zero) & VERTICES != 0) {
         return None;
     }
     let [u, v, w, _] = e.to_array();
     let det = u + v + w;
-    if e.eq(zero) & VERTICES != 0 {
+    if zeros != 0 {
         let (x, y) = (x.to_array(), y.to_array());
         let pos = det > 0.0;
         // The edge opposite vertex i runs from vertex i + 1 to i + 2.

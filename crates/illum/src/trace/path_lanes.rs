@@ -6,12 +6,12 @@
 //! itself), the cosine-weighted BRDF sample and the throughput β — runs in
 //! eight-lane loops, one path per lane, which the compiler turns into
 //! vector instructions (calling the scalar formulas, `Frame::from_normal`,
-//! `cosine_hemisphere`, lane by lane where they exist). Everything else is done one path at a time: the
-//! rays and hit records, the emission found and the vertices of other
-//! materials by the path tracer's own steps (`path::arrive`,
-//! `path::scatter`), the samples of other lights by the lights themselves,
-//! Russian roulette. A lane whose path ends takes the next camera sample,
-//! so the lanes stay full.
+//! `cosine_hemisphere`, lane by lane where they exist). Everything else is
+//! done one path at a time: the rays and hit records, the emission found
+//! and the vertices of other materials by the path tracer's own steps
+//! (`path::arrive`, `path::scatter`), the samples of other lights by the
+//! lights themselves, Russian roulette. A lane whose path ends takes the
+//! next camera sample, so the lanes stay full.
 
 use std::f32::consts::FRAC_1_PI;
 
@@ -362,8 +362,9 @@ fn add_terms(
     for i in 0..N {
         let cos = dot(&v.ns, &s.wi, i);
         let cos_g = dot(&v.ng, &s.wi, i);
-        let wi_z = dot(&s.wi, &v.ns, i);
-        let wo_z = frame.wo_z[i];
+        // wi's z in the shading frame is the same cos θ (the same products
+        // in the same order).
+        let (wi_z, wo_z) = (cos, frame.wo_z[i]);
         let up = (wi_z > 0.0) & (wo_z > 0.0);
         let f = [0, 1, 2].map(|c| if up { v.f[c][i] } else { 0.0 });
         // Lambert::pdf (the density depends on wi's z only).
