@@ -11,19 +11,20 @@
 //! and the vertices of other materials by the path tracer's own steps
 //! (`path::arrive`, `path::scatter`), the samples of other lights by the
 //! lights themselves, Russian roulette. A lane whose path ends takes the
-//! next camera sample, so the lanes stay full.
+//! next camera sample at once, and a path at another material goes on to
+//! its next vertex, so that the lanes come to the loops full.
 
 use std::f32::consts::FRAC_1_PI;
 
 use glam::{Vec2, Vec3};
 
 use super::path::{self, arrive, scatter, survives_roulette};
-use crate::brdf::Model;
 use crate::brdf::lobe::{cosine_hemisphere, cosine_hemisphere_pdf};
+use crate::brdf::{Lambert, Model};
 use crate::geometry::{Frame, Ray, offset_ray_origin};
 use crate::light::{AreaLight, Emitter, Light, Source};
 use crate::sampling::PixelSampler;
-use crate::scene::Scene;
+use crate::scene::{Interaction, Scene};
 use crate::shade::{RayCount, SHADOW_END, Shading, power_heuristic};
 use crate::spectrum::Spectrum;
 
@@ -121,24 +122,18 @@ pub fn render_jobs(
     let mut lanes: [Option<Lane>; N] = std::array::from_fn(|_| None);
     let mut next_job = 0;
     loop {
-        for slot in &mut lanes {
-            if slot.is_none() && next_job < jobs {
-                let (ray, sampler) = start(next_job);
-                *slot = Some(Lane {
-                    job: next_job,
-                    path: path::Path::new(ray),
-                    sampler,
-                    depth: 1,
-                });
-                next_job += 1;
-            }
-        }
-        if lanes.iter().all(Option::is_none) {
-            break;
-        }
-        let v = arrive_all(scene, shading, &mut lanes, &mut done, rays);
+        let v = arrive_all(
+            scene,
+            shading,
+            &mut lanes,
+            &mut next_job,
+            jobs,
+            &mut start,
+            &mut done,
+            rays,
+        );
         if !v.live.iter().any(|&l| l) {
-            continue;
+            break; // every lane empty and no camera sample left
         }
         let frame = frames(&v);
         // Next-event estimation at the Lambert vertices, light by light.
@@ -173,31 +168,30 @@ fn finish(slot: &mut Option<Lane>, done: &mut impl FnMut(usize, Spectrum)) {
     done(lane.job, lane.path.l);
 }
 
-/// Traces each lane's next segment and adds what it finds (`path::arrive`);
-/// a path at a surface other than Lambert is scattered there at once, one
-/// by one (`path::scatter`); returns the Lambert vertices of the others.
+/// Brings each lane to its next Lambert vertex ([`advance`]) and returns
+/// the vertices; a lane stays empty only when no camera sample is left.
+#[allow(clippy::too_many_arguments)]
 fn arrive_all(
     scene: &Scene,
     shading: &Shading,
     lanes: &mut [Option<Lane>; N],
+    next_job: &mut usize,
+    jobs: usize,
+    start: &mut impl FnMut(usize) -> (Ray, PixelSampler),
     done: &mut impl FnMut(usize, Spectrum),
     rays: &mut RayCount,
 ) -> Vertices {
     let mut v = Vertices::default();
     for (i, slot) in lanes.iter_mut().enumerate() {
-        let Some(lane) = slot else { continue };
-        let Some((it, wo)) = arrive(scene, shading, &mut lane.path, lane.depth, rays) else {
-            finish(slot, done);
-            continue;
+        let mut take = || {
+            let job = *next_job;
+            (job < jobs).then(|| {
+                *next_job += 1;
+                let (ray, sampler) = start(job);
+                (job, ray, sampler)
+            })
         };
-        let material = &shading.materials[it.material as usize];
-        let Model::Lambert(lambert) = &material.model else {
-            let (path, sampler) = (&mut lane.path, &mut lane.sampler);
-            if scatter(scene, shading, path, &it, wo, lane.depth, sampler, rays) {
-                lane.depth += 1;
-            } else {
-                finish(slot, done);
-            }
+        let Some((it, wo, lambert)) = advance(scene, shading, slot, &mut take, done, rays) else {
             continue;
         };
         // As shade::Surface: both normals towards the viewer.
@@ -224,6 +218,51 @@ fn arrive_all(
         v.origin.set(i, o);
     }
     v
+}
+
+/// Takes the path in `slot` to its next Lambert vertex: traces its next
+/// segment and adds what it finds (`path::arrive`); at a surface other
+/// than Lambert the path is scattered at once (`path::scatter`) and goes
+/// on; a path that ends is handed in and the slot takes the next camera
+/// sample (`take`) at once, so that the lanes come to the loops full (and
+/// their branches are predictable). None: no camera sample is left.
+fn advance<'a>(
+    scene: &Scene,
+    shading: &'a Shading,
+    slot: &mut Option<Lane>,
+    take: &mut impl FnMut() -> Option<(usize, Ray, PixelSampler)>,
+    done: &mut impl FnMut(usize, Spectrum),
+    rays: &mut RayCount,
+) -> Option<(Interaction, Vec3, &'a Lambert)> {
+    loop {
+        let lane = match slot {
+            Some(lane) => lane,
+            None => {
+                let (job, ray, sampler) = take()?;
+                slot.insert(Lane {
+                    job,
+                    path: path::Path::new(ray),
+                    sampler,
+                    depth: 1,
+                })
+            }
+        };
+        let Some((it, wo)) = arrive(scene, shading, &mut lane.path, lane.depth, rays) else {
+            finish(slot, done);
+            continue;
+        };
+        let material = &shading.materials[it.material as usize];
+        let Model::Lambert(lambert) = &material.model else {
+            let (path, sampler) = (&mut lane.path, &mut lane.sampler);
+            if scatter(scene, shading, path, &it, wo, lane.depth, sampler, rays) {
+                lane.depth += 1;
+            } else {
+                finish(slot, done);
+            }
+            continue;
+        };
+        return Some((it, wo, lambert));
+    }
 }
 
 /// Each lane's shading frame (`Frame::from_normal` of ns: s, t, ns) and
