@@ -12,6 +12,169 @@ pub use sse::F4;
 #[cfg(not(target_arch = "x86_64"))]
 pub use portable::F4;
 
+#[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+pub use avx::F4x2;
+
+#[cfg(not(all(target_arch = "x86_64", target_feature = "avx2")))]
+pub use pair::F4x2;
+
+/// Two sets of four lanes (the vertices of two triangles, tested
+/// together): the operations of [`F4`] on both halves at once; comparisons
+/// give the first half's lanes as bits 0–3 and the second's as bits 4–7.
+/// One AVX register where the build targets AVX2 (x86-64-v3, the default
+/// here), else two [`F4`].
+#[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+mod avx {
+    use std::arch::x86_64::*;
+    use std::ops::{Add, Mul, Sub};
+
+    use super::F4;
+
+    #[derive(Clone, Copy)]
+    pub struct F4x2(__m256);
+
+    // SAFETY (every `unsafe` here): the build targets AVX2, so the
+    // processor has it.
+    impl F4x2 {
+        #[inline(always)]
+        pub fn load(a: &[f32; 4], b: &[f32; 4]) -> Self {
+            Self(unsafe { _mm256_loadu2_m128(b.as_ptr(), a.as_ptr()) })
+        }
+
+        #[inline(always)]
+        pub fn splat(v: f32) -> Self {
+            Self(unsafe { _mm256_set1_ps(v) })
+        }
+
+        /// Half k (0 or 1).
+        #[inline(always)]
+        pub fn half(self, k: usize) -> F4 {
+            let h = if k == 0 {
+                unsafe { _mm256_castps256_ps128(self.0) }
+            } else {
+                unsafe { _mm256_extractf128_ps::<1>(self.0) }
+            };
+            F4::from_register(h)
+        }
+
+        /// [`F4::next`] in each half.
+        #[inline(always)]
+        pub fn next(self) -> Self {
+            Self(unsafe { _mm256_permute_ps::<0b11_00_10_01>(self.0) })
+        }
+
+        /// [`F4::previous`] in each half.
+        #[inline(always)]
+        pub fn previous(self) -> Self {
+            Self(unsafe { _mm256_permute_ps::<0b11_01_00_10>(self.0) })
+        }
+
+        /// The lanes where self < o, as bits (NaN compares false).
+        #[inline(always)]
+        pub fn lt(self, o: Self) -> u32 {
+            unsafe { _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(self.0, o.0)) as u32 }
+        }
+
+        /// The lanes where self > o, as bits (NaN compares false).
+        #[inline(always)]
+        pub fn gt(self, o: Self) -> u32 {
+            unsafe { _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(self.0, o.0)) as u32 }
+        }
+
+        /// The lanes where self == o, as bits (NaN compares false).
+        #[inline(always)]
+        pub fn eq(self, o: Self) -> u32 {
+            unsafe { _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_EQ_OQ>(self.0, o.0)) as u32 }
+        }
+    }
+
+    macro_rules! lane_op {
+        ($trait:ident, $f:ident, $avx:ident) => {
+            impl $trait for F4x2 {
+                type Output = Self;
+                #[inline(always)]
+                fn $f(self, o: Self) -> Self {
+                    Self(unsafe { $avx(self.0, o.0) })
+                }
+            }
+        };
+    }
+
+    lane_op!(Add, add, _mm256_add_ps);
+    lane_op!(Sub, sub, _mm256_sub_ps);
+    lane_op!(Mul, mul, _mm256_mul_ps);
+}
+
+/// [`F4x2`] as two [`F4`].
+#[cfg(any(test, not(all(target_arch = "x86_64", target_feature = "avx2"))))]
+mod pair {
+    use std::ops::{Add, Mul, Sub};
+
+    use super::F4;
+
+    #[derive(Clone, Copy)]
+    pub struct F4x2([F4; 2]);
+
+    impl F4x2 {
+        #[inline(always)]
+        pub fn load(a: &[f32; 4], b: &[f32; 4]) -> Self {
+            Self([F4::load(a), F4::load(b)])
+        }
+
+        #[inline(always)]
+        pub fn splat(v: f32) -> Self {
+            Self([F4::splat(v); 2])
+        }
+
+        /// Half k (0 or 1).
+        #[inline(always)]
+        pub fn half(self, k: usize) -> F4 {
+            self.0[k]
+        }
+
+        #[inline(always)]
+        pub fn next(self) -> Self {
+            Self(self.0.map(F4::next))
+        }
+
+        #[inline(always)]
+        pub fn previous(self) -> Self {
+            Self(self.0.map(F4::previous))
+        }
+
+        #[inline(always)]
+        pub fn lt(self, o: Self) -> u32 {
+            self.0[0].lt(o.0[0]) | self.0[1].lt(o.0[1]) << 4
+        }
+
+        #[inline(always)]
+        pub fn gt(self, o: Self) -> u32 {
+            self.0[0].gt(o.0[0]) | self.0[1].gt(o.0[1]) << 4
+        }
+
+        #[inline(always)]
+        pub fn eq(self, o: Self) -> u32 {
+            self.0[0].eq(o.0[0]) | self.0[1].eq(o.0[1]) << 4
+        }
+    }
+
+    macro_rules! lane_op {
+        ($trait:ident, $f:ident, $op:tt) => {
+            impl $trait for F4x2 {
+                type Output = Self;
+                #[inline(always)]
+                fn $f(self, o: Self) -> Self {
+                    Self([self.0[0] $op o.0[0], self.0[1] $op o.0[1]])
+                }
+            }
+        };
+    }
+
+    lane_op!(Add, add, +);
+    lane_op!(Sub, sub, -);
+    lane_op!(Mul, mul, *);
+}
+
 #[cfg(target_arch = "x86_64")]
 mod sse {
     use std::arch::x86_64::*;
@@ -21,6 +184,13 @@ mod sse {
     pub struct F4(__m128);
 
     impl F4 {
+        /// The lanes of an SSE register.
+        #[cfg_attr(not(target_feature = "avx2"), allow(dead_code))]
+        #[inline(always)]
+        pub(super) fn from_register(v: __m128) -> Self {
+            Self(v)
+        }
+
         #[inline(always)]
         pub fn load(v: &[f32; 4]) -> Self {
             // SAFETY: `v` holds four f32 values.
@@ -251,6 +421,40 @@ mod tests {
             }
         };
     }
+
+    /// A test of one implementation of [`super::F4x2`]: each half gives
+    /// what [`super::F4`] gives, bit for bit.
+    macro_rules! pair_test {
+        ($name:ident, $pair:ty) => {
+            #[test]
+            fn $name() {
+                use super::F4;
+                type P = $pair;
+                let a = [1.5f32, -0.0, f32::NAN, 3.0e-39];
+                let b = [0.1f32, 0.0, 2.0, -7.25];
+                let c = [-2.0f32, 5.0, 0.0, f32::INFINITY];
+                let (x, y) = (P::load(&a, &c), P::load(&b, &a));
+                let (xs, ys) = ([F4::load(&a), F4::load(&c)], [F4::load(&b), F4::load(&a)]);
+                let bits = |v: F4| v.to_array().map(f32::to_bits);
+                for k in 0..2 {
+                    let (p, q) = (xs[k], ys[k]);
+                    assert_eq!(bits((x + y).half(k)), bits(p + q));
+                    assert_eq!(bits((x - y).half(k)), bits(p - q));
+                    assert_eq!(bits((x * y).half(k)), bits(p * q));
+                    assert_eq!(bits(x.next().half(k)), bits(p.next()));
+                    assert_eq!(bits(x.previous().half(k)), bits(p.previous()));
+                    assert_eq!(bits(P::splat(2.5).half(k)), bits(F4::splat(2.5)));
+                    assert_eq!(x.lt(y) >> (4 * k) & 15, p.lt(q));
+                    assert_eq!(x.gt(y) >> (4 * k) & 15, p.gt(q));
+                    assert_eq!(x.eq(y) >> (4 * k) & 15, p.eq(q));
+                }
+            }
+        };
+    }
+
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    pair_test!(avx_pairs_give_the_lanes_bits, super::avx::F4x2);
+    pair_test!(paired_lanes_give_the_lanes_bits, super::pair::F4x2);
 
     #[cfg(target_arch = "x86_64")]
     lanes_test!(sse_lanes_give_the_scalar_operations_bits, super::sse::F4);

@@ -21,7 +21,9 @@ pub use offset::{gamma, offset_ray_origin};
 pub use ray::Ray;
 pub use sphere::Sphere;
 pub use transform::Transform;
-pub use triangle::{RayPrecomp, Triangle, TriangleHit, intersect_triangle};
+pub use triangle::{
+    RayPrecomp, Triangle, TriangleHit, intersect_triangle, intersect_triangle_pair,
+};
 pub use warp::{uniform_sphere, unit_circle};
 
 pub use glam::{Mat3, Mat4, Vec2, Vec3};

@@ -13,7 +13,7 @@
 
 use glam::Vec3;
 
-use super::f4::F4;
+use super::f4::{F4, F4x2};
 use super::{Ray, gamma};
 
 /// A triangle (p0, p1, p2) stored by coordinate: row a holds the a
@@ -114,6 +114,22 @@ impl RayPrecomp {
             F4::splat(sz) * z,
         ]
     }
+
+    /// [`RayPrecomp::shear`] of two triangles at once (a in the first
+    /// half, b in the second).
+    #[inline(always)]
+    fn shear_pair(&self, a: &Triangle, b: &Triangle) -> [F4x2; 3] {
+        let [kx, ky, kz] = self.k;
+        let [ox, oy, oz] = self.o;
+        let [sx, sy, sz] = self.shear;
+        let row = |k: Axis| F4x2::load(&a.rows[k as usize], &b.rows[k as usize]);
+        let z = row(kz) - F4x2::splat(oz);
+        [
+            row(kx) - F4x2::splat(ox) + F4x2::splat(sx) * z,
+            row(ky) - F4x2::splat(oy) + F4x2::splat(sy) * z,
+            F4x2::splat(sz) * z,
+        ]
+    }
 }
 
 /// A hit: the ray parameter t and the barycentric weights (b0, b1, b2) of the
@@ -151,7 +167,48 @@ const VERTICES: u32 = 0b111;
 #[inline(always)]
 pub fn intersect_triangle(r: &RayPrecomp, tri: &Triangle, t_max: f32) -> Option<TriangleHit> {
     let [x, y, z] = r.shear(tri);
-    let mut e = x.previous() * y.next() - y.previous() * x.next();
+    let e = x.previous() * y.next() - y.previous() * x.next();
+    decide(x, y, z, e, t_max)
+}
+
+/// [`intersect_triangle`] of a and of b (with t_max lowered to a's hit, as
+/// when b is tested after a), both triangles in one register: a ray that
+/// misses both (the common case) is rejected by one branch.
+#[inline(always)]
+pub fn intersect_triangle_pair(
+    r: &RayPrecomp,
+    a: &Triangle,
+    b: &Triangle,
+    t_max: f32,
+) -> [Option<TriangleHit>; 2] {
+    let [x, y, z] = r.shear_pair(a, b);
+    let e = x.previous() * y.next() - y.previous() * x.next();
+    let zero = F4x2::splat(0.0);
+    let (lt, gt, eq) = (e.lt(zero), e.gt(zero), e.eq(zero));
+    // As `decide` rejects a triangle: edge functions of both signs, none
+    // zero (a zero one is recomputed first).
+    let misses = |k: usize| {
+        let half = |bits: u32| bits >> (4 * k) & VERTICES;
+        (half(eq) == 0) & (half(lt) != 0) & (half(gt) != 0)
+    };
+    let (miss_a, miss_b) = (misses(0), misses(1));
+    if miss_a & miss_b {
+        return [None, None];
+    }
+    let test = |k: usize, t_max: f32| decide(x.half(k), y.half(k), z.half(k), e.half(k), t_max);
+    let hit_a = if miss_a { None } else { test(0, t_max) };
+    let hit_b = if miss_b {
+        None
+    } else {
+        test(1, hit_a.map_or(t_max, |h| h.t))
+    };
+    [hit_a, hit_b]
+}
+
+/// The watertight test from the sheared vertices x, y, z and the edge
+/// functions e.
+#[inline(always)]
+fn decide(x: F4, y: F4, z: F4, mut e: F4, t_max: f32) -> Option<TriangleHit> {
     let zero = F4::splat(0.0);
     // The conditions below are combined with `&` and `|` rather than the
     // short-circuit operators: one hard-to-predict branch per decision.
@@ -341,6 +398,51 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn two_triangles_together_give_what_each_gives_alone() {
+        let mut rng = Rng::new(3);
+        let (mut hits, mut both) = (0, 0);
+        for n in 0..20_000 {
+            let c = rng.vec3(-1.0, 1.0);
+            let tri = |rng: &mut Rng| Triangle::new([0; 3].map(|_| c + rng.vec3(-0.5, 0.5)));
+            let (a, b) = (tri(&mut rng), tri(&mut rng));
+            // Every fourth pair shares an edge (a quad's two halves), and
+            // every eighth ray runs along an axis: edge ties and zero edge
+            // functions.
+            let b = if n % 4 == 0 {
+                let [p0, _, p2] = a.points();
+                Triangle::new([p2, p0, c + rng.vec3(-0.5, 0.5)])
+            } else {
+                b
+            };
+            let o = rng.vec3(-2.0, 2.0);
+            let d = if n % 8 == 0 {
+                Vec3::AXES[n / 8 % 3]
+                    * if (c - o).dot(Vec3::ONE) > 0.0 {
+                        1.0
+                    } else {
+                        -1.0
+                    }
+            } else {
+                c + rng.vec3(-0.3, 0.3) - o
+            };
+            let r = RayPrecomp::new(&Ray::new(o, d));
+            let t_max = rng.range(0.5, 3.0);
+            let alone_a = intersect_triangle(&r, &a, t_max);
+            let alone_b = intersect_triangle(&r, &b, alone_a.map_or(t_max, |h| h.t));
+            let bits = |h: Option<TriangleHit>| h.map(|h| (h.t.to_bits(), h.b.map(f32::to_bits)));
+            let [pa, pb] = intersect_triangle_pair(&r, &a, &b, t_max);
+            assert_eq!(
+                (bits(pa), bits(pb)),
+                (bits(alone_a), bits(alone_b)),
+                "ray {n}"
+            );
+            hits += (alone_a.is_some() || alone_b.is_some()) as u32;
+            both += (alone_a.is_some() && alone_b.is_some()) as u32;
+        }
+        assert!(hits > 3000 && both > 100, "{hits} hits, {both} on both");
     }
 
     #[test]

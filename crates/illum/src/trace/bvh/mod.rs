@@ -10,7 +10,10 @@ mod traverse;
 
 use glam::Vec3;
 
-use crate::geometry::{Bounds3, Disk, Ray, RayPrecomp, Sphere, Triangle, intersect_triangle};
+use crate::geometry::{
+    Bounds3, Disk, Ray, RayPrecomp, Sphere, Triangle, TriangleHit, intersect_triangle,
+    intersect_triangle_pair,
+};
 
 /// The geometric shape of a primitive, stored by value in leaf order so that
 /// traversal touches contiguous memory.
@@ -59,6 +62,59 @@ impl Primitive {
             index: self.index,
             b,
         })
+    }
+}
+
+/// The hits of a leaf's primitives, in order, two triangles at a time
+/// where two follow each other (`intersect_triangle_pair`): `found(hit)`
+/// for each hit with t < t_max, which returns the t_max for the primitives
+/// after it, or None to stop.
+#[inline(always)]
+fn leaf_hits(
+    mut prims: &[Primitive],
+    ray: &Ray,
+    pre: &RayPrecomp,
+    mut t_max: f32,
+    mut found: impl FnMut(Hit) -> Option<f32>,
+) {
+    let hit = |p: &Primitive, h: TriangleHit| Hit {
+        t: h.t,
+        geometry: p.geometry,
+        index: p.index,
+        b: h.b,
+    };
+    loop {
+        match prims {
+            [
+                p @ Primitive {
+                    shape: Shape::Triangle(a),
+                    ..
+                },
+                q @ Primitive {
+                    shape: Shape::Triangle(b),
+                    ..
+                },
+                rest @ ..,
+            ] => {
+                let [ha, hb] = intersect_triangle_pair(pre, a, b, t_max);
+                // (b's hit was found with t_max lowered to a's.)
+                for (p, h) in [(p, ha), (q, hb)] {
+                    if let Some(h) = h {
+                        let Some(t) = found(hit(p, h)) else { return };
+                        t_max = t;
+                    }
+                }
+                prims = rest;
+            }
+            [p, rest @ ..] => {
+                if let Some(h) = p.intersect(ray, pre, t_max) {
+                    let Some(t) = found(h) else { return };
+                    t_max = t;
+                }
+                prims = rest;
+            }
+            [] => return,
+        }
     }
 }
 

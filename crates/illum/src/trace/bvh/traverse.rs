@@ -13,7 +13,7 @@
 use std::hint::select_unpredictable;
 use std::mem::MaybeUninit;
 
-use super::{Bvh, Hit, Node, WIDTH};
+use super::{Bvh, Hit, Node, WIDTH, leaf_hits};
 use crate::geometry::{Ray, RayPrecomp};
 
 /// Traversal stack entries: each visited node pushes at most WIDTH − 1 more
@@ -209,12 +209,11 @@ impl Bvh {
             }
             let (index, count) = ((e.target >> 4) as usize, (e.target & 15) as usize);
             if count > 0 {
-                for p in &self.primitives[index..index + count] {
-                    if let Some(h) = p.intersect(ray, &pre, t_max) {
-                        t_max = h.t;
-                        closest = Some(h);
-                    }
-                }
+                let leaf = &self.primitives[index..index + count];
+                leaf_hits(leaf, ray, &pre, t_max, |h| {
+                    (t_max, closest) = (h.t, Some(h));
+                    Some(h.t)
+                });
                 continue;
             }
             let node = &self.nodes[index];
@@ -270,12 +269,19 @@ impl Bvh {
                     continue;
                 }
                 let start = node.child[i] as usize;
-                // A loop rather than `Iterator::any`, so that the triangle
-                // test is compiled into this function (and for its target).
-                for p in &self.primitives[start..start + count] {
-                    if p.intersect(ray, &pre, t_max).is_some() {
-                        return true;
-                    }
+                let mut blocked = false;
+                leaf_hits(
+                    &self.primitives[start..start + count],
+                    ray,
+                    &pre,
+                    t_max,
+                    |_| {
+                        blocked = true;
+                        None
+                    },
+                );
+                if blocked {
+                    return true;
                 }
             }
         }
