@@ -121,8 +121,11 @@ pub fn render_jobs(
     }
     let mut lanes: [Option<Lane>; N] = std::array::from_fn(|_| None);
     let mut next_job = 0;
+    // Reused from one step to the next (an empty lane keeps the finite
+    // values of its last vertex, which the loops compute on and discard).
+    let mut v = Vertices::default();
     loop {
-        let v = arrive_all(
+        arrive_all(
             scene,
             shading,
             &mut lanes,
@@ -131,6 +134,7 @@ pub fn render_jobs(
             &mut start,
             &mut done,
             rays,
+            &mut v,
         );
         if !v.live.iter().any(|&l| l) {
             break; // every lane empty and no camera sample left
@@ -168,8 +172,8 @@ fn finish(slot: &mut Option<Lane>, done: &mut impl FnMut(usize, Spectrum)) {
     done(lane.job, lane.path.l);
 }
 
-/// Brings each lane to its next Lambert vertex ([`advance`]) and returns
-/// the vertices; a lane stays empty only when no camera sample is left.
+/// Brings each lane to its next Lambert vertex ([`advance`]) and puts the
+/// vertices in `v`; a lane stays empty only when no camera sample is left.
 #[allow(clippy::too_many_arguments)]
 fn arrive_all(
     scene: &Scene,
@@ -180,8 +184,9 @@ fn arrive_all(
     start: &mut impl FnMut(usize) -> (Ray, PixelSampler),
     done: &mut impl FnMut(usize, Spectrum),
     rays: &mut RayCount,
-) -> Vertices {
-    let mut v = Vertices::default();
+    v: &mut Vertices,
+) {
+    v.live = [false; N];
     for (i, slot) in lanes.iter_mut().enumerate() {
         let mut take = || {
             let job = *next_job;
@@ -212,12 +217,11 @@ fn arrive_all(
         }
     }
     // In a loop of its own, so that it runs in vector lanes (idle lanes
-    // hold zeros, which it leaves as they are).
+    // hold zeros or the finite values of their last vertex).
     for i in 0..N {
         let o = offset_ray_origin(v.p.get(i), v.p_error.get(i), v.ng.get(i));
         v.origin.set(i, o);
     }
-    v
 }
 
 /// Takes the path in `slot` to its next Lambert vertex: traces its next
