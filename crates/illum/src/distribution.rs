@@ -10,6 +10,10 @@ use glam::Vec2;
 
 use crate::sampling::ONE_MINUS_EPSILON;
 
+/// Up to this many cells `sample_discrete` scans the cdf instead of
+/// searching it by halves (fewer instructions; the same cell).
+const LINEAR_SEARCH: usize = 8;
+
 /// A piecewise-constant density proportional to non-negative weights.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Distribution1D {
@@ -58,9 +62,16 @@ impl Distribution1D {
     }
 
     /// The cell u falls in, its probability and u rescaled to [0, 1) within it.
+    #[inline]
     pub fn sample_discrete(&self, u: f32) -> (usize, f32, f32) {
         let n = self.func.len();
-        let i = (self.cdf.partition_point(|&c| c <= u) - 1).min(n - 1);
+        // The last cell whose cdf is ≤ u: a scan for a few cells (an area
+        // light of two triangles), a binary search for many.
+        let i = if n <= LINEAR_SEARCH {
+            self.cdf[1..n].iter().take_while(|&&c| c <= u).count()
+        } else {
+            (self.cdf.partition_point(|&c| c <= u) - 1).min(n - 1)
+        };
         let (lo, hi) = (self.cdf[i], self.cdf[i + 1]);
         let rest = if hi > lo {
             ((u - lo) / (hi - lo)).clamp(0.0, ONE_MINUS_EPSILON)
@@ -162,6 +173,25 @@ mod tests {
         }
         assert!(Distribution1D::new(vec![0.0, 0.0]).is_none());
         assert!(Distribution1D::new(vec![1.0, f32::NAN]).is_none());
+    }
+
+    #[test]
+    fn the_cell_drawn_is_the_last_whose_cdf_is_at_most_u() {
+        // Few cells (scanned) and many (searched), with zero weights (equal
+        // cdf values) and u exactly on a cdf value.
+        let mut rng = Rng::new(4);
+        for n in [1usize, 2, 3, 5, 8, 9, 40] {
+            let w: Vec<f32> = (0..n)
+                .map(|i| if i % 3 == 1 { 0.0 } else { rng.range(0.1, 2.0) })
+                .collect();
+            let d = Distribution1D::new(w).unwrap();
+            let mut us: Vec<f32> = (0..200).map(|_| rng.f32()).collect();
+            us.extend(d.cdf[..n].iter().copied());
+            for u in us {
+                let want = (0..n).filter(|&i| d.cdf[i] <= u).max().unwrap();
+                assert_eq!(d.sample_discrete(u).0, want, "n {n}, u {u}");
+            }
+        }
     }
 
     #[test]
