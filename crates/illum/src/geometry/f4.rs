@@ -18,6 +18,38 @@ pub use avx::F4x2;
 #[cfg(not(all(target_arch = "x86_64", target_feature = "avx2")))]
 pub use pair::F4x2;
 
+use std::ops::{Add, Mul, Sub};
+
+/// `Add`, `Sub` and `Mul` for a lane type, each from the expression that
+/// combines the lanes of `a` and `b`.
+macro_rules! lane_ops {
+    ($t:ty, |$a:ident, $b:ident| { $($op:ident::$f:ident => $body:expr),+ $(,)? }) => {
+        $(
+            impl $op for $t {
+                type Output = Self;
+                #[inline(always)]
+                fn $f(self, $b: Self) -> Self {
+                    let $a = self;
+                    $body
+                }
+            }
+        )+
+    };
+}
+
+/// The lane operations the triangle test is written in, the same for one
+/// triangle's lanes ([`F4`]) and two's ([`F4x2`]).
+pub trait Lanes: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> {
+    /// v in every lane.
+    fn splat(v: f32) -> Self;
+    /// (a1, a2, a0, a3) in every four lanes: each of the first three lanes
+    /// takes the next one's value.
+    fn next(self) -> Self;
+    /// (a2, a0, a1, a3) in every four lanes: each of the first three lanes
+    /// takes the previous one's value.
+    fn previous(self) -> Self;
+}
+
 /// Two sets of four lanes (the vertices of two triangles, tested
 /// together): the operations of [`F4`] on both halves at once; comparisons
 /// give the first half's lanes as bits 0–3 and the second's as bits 4–7.
@@ -28,22 +60,17 @@ mod avx {
     use std::arch::x86_64::*;
     use std::ops::{Add, Mul, Sub};
 
-    use super::F4;
+    use super::{F4, Lanes};
 
     #[derive(Clone, Copy)]
     pub struct F4x2(__m256);
 
-    // SAFETY (every `unsafe` here): the build targets AVX2, so the
-    // processor has it.
+    // SAFETY (every `unsafe` in this module): the build targets AVX2, so
+    // the processor has it.
     impl F4x2 {
         #[inline(always)]
         pub fn load(a: &[f32; 4], b: &[f32; 4]) -> Self {
             Self(unsafe { _mm256_loadu2_m128(b.as_ptr(), a.as_ptr()) })
-        }
-
-        #[inline(always)]
-        pub fn splat(v: f32) -> Self {
-            Self(unsafe { _mm256_set1_ps(v) })
         }
 
         /// Half k (0 or 1).
@@ -55,18 +82,6 @@ mod avx {
                 unsafe { _mm256_extractf128_ps::<1>(self.0) }
             };
             F4::from_register(h)
-        }
-
-        /// [`F4::next`] in each half.
-        #[inline(always)]
-        pub fn next(self) -> Self {
-            Self(unsafe { _mm256_permute_ps::<0b11_00_10_01>(self.0) })
-        }
-
-        /// [`F4::previous`] in each half.
-        #[inline(always)]
-        pub fn previous(self) -> Self {
-            Self(unsafe { _mm256_permute_ps::<0b11_01_00_10>(self.0) })
         }
 
         /// The lanes where self < o, as bits (NaN compares false).
@@ -88,21 +103,28 @@ mod avx {
         }
     }
 
-    macro_rules! lane_op {
-        ($trait:ident, $f:ident, $avx:ident) => {
-            impl $trait for F4x2 {
-                type Output = Self;
-                #[inline(always)]
-                fn $f(self, o: Self) -> Self {
-                    Self(unsafe { $avx(self.0, o.0) })
-                }
-            }
-        };
+    impl Lanes for F4x2 {
+        #[inline(always)]
+        fn splat(v: f32) -> Self {
+            Self(unsafe { _mm256_set1_ps(v) })
+        }
+
+        #[inline(always)]
+        fn next(self) -> Self {
+            Self(unsafe { _mm256_permute_ps::<0b11_00_10_01>(self.0) })
+        }
+
+        #[inline(always)]
+        fn previous(self) -> Self {
+            Self(unsafe { _mm256_permute_ps::<0b11_01_00_10>(self.0) })
+        }
     }
 
-    lane_op!(Add, add, _mm256_add_ps);
-    lane_op!(Sub, sub, _mm256_sub_ps);
-    lane_op!(Mul, mul, _mm256_mul_ps);
+    lane_ops!(F4x2, |a, b| {
+        Add::add => Self(unsafe { _mm256_add_ps(a.0, b.0) }),
+        Sub::sub => Self(unsafe { _mm256_sub_ps(a.0, b.0) }),
+        Mul::mul => Self(unsafe { _mm256_mul_ps(a.0, b.0) }),
+    });
 }
 
 /// [`F4x2`] as two [`F4`].
@@ -110,7 +132,7 @@ mod avx {
 mod pair {
     use std::ops::{Add, Mul, Sub};
 
-    use super::F4;
+    use super::{F4, Lanes};
 
     #[derive(Clone, Copy)]
     pub struct F4x2([F4; 2]);
@@ -121,25 +143,10 @@ mod pair {
             Self([F4::load(a), F4::load(b)])
         }
 
-        #[inline(always)]
-        pub fn splat(v: f32) -> Self {
-            Self([F4::splat(v); 2])
-        }
-
         /// Half k (0 or 1).
         #[inline(always)]
         pub fn half(self, k: usize) -> F4 {
             self.0[k]
-        }
-
-        #[inline(always)]
-        pub fn next(self) -> Self {
-            Self(self.0.map(F4::next))
-        }
-
-        #[inline(always)]
-        pub fn previous(self) -> Self {
-            Self(self.0.map(F4::previous))
         }
 
         #[inline(always)]
@@ -158,21 +165,28 @@ mod pair {
         }
     }
 
-    macro_rules! lane_op {
-        ($trait:ident, $f:ident, $op:tt) => {
-            impl $trait for F4x2 {
-                type Output = Self;
-                #[inline(always)]
-                fn $f(self, o: Self) -> Self {
-                    Self([self.0[0] $op o.0[0], self.0[1] $op o.0[1]])
-                }
-            }
-        };
+    impl Lanes for F4x2 {
+        #[inline(always)]
+        fn splat(v: f32) -> Self {
+            Self([F4::splat(v); 2])
+        }
+
+        #[inline(always)]
+        fn next(self) -> Self {
+            Self(self.0.map(F4::next))
+        }
+
+        #[inline(always)]
+        fn previous(self) -> Self {
+            Self(self.0.map(F4::previous))
+        }
     }
 
-    lane_op!(Add, add, +);
-    lane_op!(Sub, sub, -);
-    lane_op!(Mul, mul, *);
+    lane_ops!(F4x2, |a, b| {
+        Add::add => Self([a.0[0] + b.0[0], a.0[1] + b.0[1]]),
+        Sub::sub => Self([a.0[0] - b.0[0], a.0[1] - b.0[1]]),
+        Mul::mul => Self([a.0[0] * b.0[0], a.0[1] * b.0[1]]),
+    });
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -180,9 +194,13 @@ mod sse {
     use std::arch::x86_64::*;
     use std::ops::{Add, Mul, Sub};
 
+    use super::Lanes;
+
     #[derive(Clone, Copy)]
     pub struct F4(__m128);
 
+    // SAFETY (every `unsafe` in this module, besides the pointers below):
+    // SSE is part of every x86-64 processor.
     impl F4 {
         /// The lanes of an SSE register.
         #[cfg_attr(not(target_feature = "avx2"), allow(dead_code))]
@@ -198,29 +216,11 @@ mod sse {
         }
 
         #[inline(always)]
-        pub fn splat(v: f32) -> Self {
-            // SAFETY (here and below): SSE is part of every x86-64 processor.
-            Self(unsafe { _mm_set1_ps(v) })
-        }
-
-        #[inline(always)]
         pub fn to_array(self) -> [f32; 4] {
             let mut a = [0.0; 4];
             // SAFETY: `a` holds four f32 values.
             unsafe { _mm_storeu_ps(a.as_mut_ptr(), self.0) };
             a
-        }
-
-        /// (a1, a2, a0, a3): each of the first three lanes takes the next one's value.
-        #[inline(always)]
-        pub fn next(self) -> Self {
-            Self(unsafe { _mm_shuffle_ps::<0b11_00_10_01>(self.0, self.0) })
-        }
-
-        /// (a2, a0, a1, a3): each of the first three lanes takes the previous one's value.
-        #[inline(always)]
-        pub fn previous(self) -> Self {
-            Self(unsafe { _mm_shuffle_ps::<0b11_01_00_10>(self.0, self.0) })
         }
 
         /// Lane 0.
@@ -260,27 +260,35 @@ mod sse {
         }
     }
 
-    macro_rules! lane_op {
-        ($trait:ident, $f:ident, $sse:ident) => {
-            impl $trait for F4 {
-                type Output = Self;
-                #[inline(always)]
-                fn $f(self, o: Self) -> Self {
-                    // SAFETY: SSE is part of every x86-64 processor.
-                    Self(unsafe { $sse(self.0, o.0) })
-                }
-            }
-        };
+    impl Lanes for F4 {
+        #[inline(always)]
+        fn splat(v: f32) -> Self {
+            Self(unsafe { _mm_set1_ps(v) })
+        }
+
+        #[inline(always)]
+        fn next(self) -> Self {
+            Self(unsafe { _mm_shuffle_ps::<0b11_00_10_01>(self.0, self.0) })
+        }
+
+        #[inline(always)]
+        fn previous(self) -> Self {
+            Self(unsafe { _mm_shuffle_ps::<0b11_01_00_10>(self.0, self.0) })
+        }
     }
 
-    lane_op!(Add, add, _mm_add_ps);
-    lane_op!(Sub, sub, _mm_sub_ps);
-    lane_op!(Mul, mul, _mm_mul_ps);
+    lane_ops!(F4, |a, b| {
+        Add::add => Self(unsafe { _mm_add_ps(a.0, b.0) }),
+        Sub::sub => Self(unsafe { _mm_sub_ps(a.0, b.0) }),
+        Mul::mul => Self(unsafe { _mm_mul_ps(a.0, b.0) }),
+    });
 }
 
 #[cfg(any(test, not(target_arch = "x86_64")))]
 mod portable {
     use std::ops::{Add, Mul, Sub};
+
+    use super::Lanes;
 
     #[derive(Clone, Copy)]
     pub struct F4([f32; 4]);
@@ -297,27 +305,8 @@ mod portable {
         }
 
         #[inline(always)]
-        pub fn splat(v: f32) -> Self {
-            Self([v; 4])
-        }
-
-        #[inline(always)]
         pub fn to_array(self) -> [f32; 4] {
             self.0
-        }
-
-        /// (a1, a2, a0, a3): each of the first three lanes takes the next one's value.
-        #[inline(always)]
-        pub fn next(self) -> Self {
-            let a = self.0;
-            Self([a[1], a[2], a[0], a[3]])
-        }
-
-        /// (a2, a0, a1, a3): each of the first three lanes takes the previous one's value.
-        #[inline(always)]
-        pub fn previous(self) -> Self {
-            let a = self.0;
-            Self([a[2], a[0], a[1], a[3]])
         }
 
         /// Lane 0.
@@ -363,25 +352,36 @@ mod portable {
         }
     }
 
-    macro_rules! lane_op {
-        ($trait:ident, $f:ident, $op:tt) => {
-            impl $trait for F4 {
-                type Output = Self;
-                #[inline(always)]
-                fn $f(self, o: Self) -> Self {
-                    Self(std::array::from_fn(|i| self.0[i] $op o.0[i]))
-                }
-            }
-        };
+    impl Lanes for F4 {
+        #[inline(always)]
+        fn splat(v: f32) -> Self {
+            Self([v; 4])
+        }
+
+        #[inline(always)]
+        fn next(self) -> Self {
+            let a = self.0;
+            Self([a[1], a[2], a[0], a[3]])
+        }
+
+        #[inline(always)]
+        fn previous(self) -> Self {
+            let a = self.0;
+            Self([a[2], a[0], a[1], a[3]])
+        }
     }
 
-    lane_op!(Add, add, +);
-    lane_op!(Sub, sub, -);
-    lane_op!(Mul, mul, *);
+    lane_ops!(F4, |a, b| {
+        Add::add => Self(std::array::from_fn(|i| a.0[i] + b.0[i])),
+        Sub::sub => Self(std::array::from_fn(|i| a.0[i] - b.0[i])),
+        Mul::mul => Self(std::array::from_fn(|i| a.0[i] * b.0[i])),
+    });
 }
 
 #[cfg(test)]
 mod tests {
+    use super::Lanes;
+
     /// A test of one implementation of the lanes against the scalar
     /// operations, bit for bit.
     macro_rules! lanes_test {

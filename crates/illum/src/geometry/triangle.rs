@@ -13,7 +13,7 @@
 
 use glam::Vec3;
 
-use super::f4::{F4, F4x2};
+use super::f4::{F4, F4x2, Lanes};
 use super::{Ray, gamma};
 
 /// A triangle (p0, p1, p2) stored by coordinate: row a holds the a
@@ -100,34 +100,18 @@ impl RayPrecomp {
     }
 
     /// The sheared coordinates x', y', z' of p − o for the three vertices
-    /// at once (lanes 0–2).
+    /// at once (lanes 0–2), from the lanes of a triangle's rows (`row(a)`:
+    /// the a coordinates), one triangle's or two's.
     #[inline(always)]
-    fn shear(&self, tri: &Triangle) -> [F4; 3] {
+    fn shear<L: Lanes>(&self, row: impl Fn(Axis) -> L) -> [L; 3] {
         let [kx, ky, kz] = self.k;
         let [ox, oy, oz] = self.o;
         let [sx, sy, sz] = self.shear;
-        let row = |k: Axis| F4::load(&tri.rows[k as usize]);
-        let z = row(kz) - F4::splat(oz);
+        let z = row(kz) - L::splat(oz);
         [
-            row(kx) - F4::splat(ox) + F4::splat(sx) * z,
-            row(ky) - F4::splat(oy) + F4::splat(sy) * z,
-            F4::splat(sz) * z,
-        ]
-    }
-
-    /// [`RayPrecomp::shear`] of two triangles at once (a in the first
-    /// half, b in the second).
-    #[inline(always)]
-    fn shear_pair(&self, a: &Triangle, b: &Triangle) -> [F4x2; 3] {
-        let [kx, ky, kz] = self.k;
-        let [ox, oy, oz] = self.o;
-        let [sx, sy, sz] = self.shear;
-        let row = |k: Axis| F4x2::load(&a.rows[k as usize], &b.rows[k as usize]);
-        let z = row(kz) - F4x2::splat(oz);
-        [
-            row(kx) - F4x2::splat(ox) + F4x2::splat(sx) * z,
-            row(ky) - F4x2::splat(oy) + F4x2::splat(sy) * z,
-            F4x2::splat(sz) * z,
+            row(kx) - L::splat(ox) + L::splat(sx) * z,
+            row(ky) - L::splat(oy) + L::splat(sy) * z,
+            L::splat(sz) * z,
         ]
     }
 }
@@ -166,9 +150,15 @@ const VERTICES: u32 = 0b111;
 /// previous vertex gives the edge function opposite vertex i.
 #[inline(always)]
 pub fn intersect_triangle(r: &RayPrecomp, tri: &Triangle, t_max: f32) -> Option<TriangleHit> {
-    let [x, y, z] = r.shear(tri);
-    let e = x.previous() * y.next() - y.previous() * x.next();
-    decide(x, y, z, e, t_max)
+    let [x, y, z] = r.shear(|a| F4::load(&tri.rows[a as usize]));
+    decide(x, y, z, edge_functions(x, y), t_max)
+}
+
+/// The edge functions U, V, W from the sheared x' and y' of the vertices
+/// (see [`intersect_triangle`]).
+#[inline(always)]
+fn edge_functions<L: Lanes>(x: L, y: L) -> L {
+    x.previous() * y.next() - y.previous() * x.next()
 }
 
 /// [`intersect_triangle`] of a and of b (with t_max lowered to a's hit, as
@@ -181,8 +171,8 @@ pub fn intersect_triangle_pair(
     b: &Triangle,
     t_max: f32,
 ) -> [Option<TriangleHit>; 2] {
-    let [x, y, z] = r.shear_pair(a, b);
-    let e = x.previous() * y.next() - y.previous() * x.next();
+    let [x, y, z] = r.shear(|k| F4x2::load(&a.rows[k as usize], &b.rows[k as usize]));
+    let e = edge_functions(x, y);
     let zero = F4x2::splat(0.0);
     let (lt, gt, eq) = (e.lt(zero), e.gt(zero), e.eq(zero));
     // As `decide` rejects a triangle: edge functions of both signs, none

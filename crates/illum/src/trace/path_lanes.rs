@@ -187,15 +187,15 @@ fn arrive_all(
     v: &mut Vertices,
 ) {
     v.live = [false; N];
+    let mut take = || {
+        let job = *next_job;
+        (job < jobs).then(|| {
+            *next_job += 1;
+            let (ray, sampler) = start(job);
+            (job, ray, sampler)
+        })
+    };
     for (i, slot) in lanes.iter_mut().enumerate() {
-        let mut take = || {
-            let job = *next_job;
-            (job < jobs).then(|| {
-                *next_job += 1;
-                let (ray, sampler) = start(job);
-                (job, ray, sampler)
-            })
-        };
         let Some((it, wo, lambert)) = advance(scene, shading, slot, &mut take, done, rays) else {
             continue;
         };

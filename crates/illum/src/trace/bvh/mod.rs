@@ -56,35 +56,35 @@ impl Primitive {
             Shape::Sphere(s) => (s.intersect(ray, t_max)?, [1.0, 0.0, 0.0]),
             Shape::Disk(d) => (d.intersect(ray, t_max)?, [1.0, 0.0, 0.0]),
         };
-        Some(Hit {
+        Some(self.hit(t, b))
+    }
+
+    /// This primitive's hit record at t (barycentric weights b).
+    #[inline(always)]
+    fn hit(&self, t: f32, b: [f32; 3]) -> Hit {
+        Hit {
             t,
             geometry: self.geometry,
             index: self.index,
             b,
-        })
+        }
     }
 }
 
-/// The hits of a leaf's primitives, in order, two triangles at a time
-/// where two follow each other (`intersect_triangle_pair`): `found(hit)`
-/// for each hit with t < t_max, which returns the t_max for the primitives
-/// after it, or None to stop.
+/// Hands each hit with t < t_max of a leaf's primitives, in order, to
+/// `found`, two triangles at a time where two follow each other
+/// (`intersect_triangle_pair`); after a hit t_max is its t. `found`
+/// returns whether to go on; returns whether it stopped the search.
 #[inline(always)]
 fn leaf_hits(
     mut prims: &[Primitive],
     ray: &Ray,
     pre: &RayPrecomp,
     mut t_max: f32,
-    mut found: impl FnMut(Hit) -> Option<f32>,
-) {
-    let hit = |p: &Primitive, h: TriangleHit| Hit {
-        t: h.t,
-        geometry: p.geometry,
-        index: p.index,
-        b: h.b,
-    };
+    mut found: impl FnMut(Hit) -> bool,
+) -> bool {
     loop {
-        match prims {
+        let (hits, rest) = match prims {
             [
                 p @ Primitive {
                     shape: Shape::Triangle(a),
@@ -96,25 +96,21 @@ fn leaf_hits(
                 },
                 rest @ ..,
             ] => {
+                // (b's hit is found with t_max lowered to a's.)
                 let [ha, hb] = intersect_triangle_pair(pre, a, b, t_max);
-                // (b's hit was found with t_max lowered to a's.)
-                for (p, h) in [(p, ha), (q, hb)] {
-                    if let Some(h) = h {
-                        let Some(t) = found(hit(p, h)) else { return };
-                        t_max = t;
-                    }
-                }
-                prims = rest;
+                let hit = |p: &Primitive, h: Option<TriangleHit>| h.map(|h| p.hit(h.t, h.b));
+                ([hit(p, ha), hit(q, hb)], rest)
             }
-            [p, rest @ ..] => {
-                if let Some(h) = p.intersect(ray, pre, t_max) {
-                    let Some(t) = found(h) else { return };
-                    t_max = t;
-                }
-                prims = rest;
+            [p, rest @ ..] => ([p.intersect(ray, pre, t_max), None], rest),
+            [] => return false,
+        };
+        for h in hits.into_iter().flatten() {
+            t_max = h.t;
+            if !found(h) {
+                return true;
             }
-            [] => return,
         }
+        prims = rest;
     }
 }
 

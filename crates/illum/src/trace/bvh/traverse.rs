@@ -212,7 +212,7 @@ impl Bvh {
                 let leaf = &self.primitives[index..index + count];
                 leaf_hits(leaf, ray, &pre, t_max, |h| {
                     (t_max, closest) = (h.t, Some(h));
-                    Some(h.t)
+                    true
                 });
                 continue;
             }
@@ -269,18 +269,8 @@ impl Bvh {
                     continue;
                 }
                 let start = node.child[i] as usize;
-                let mut blocked = false;
-                leaf_hits(
-                    &self.primitives[start..start + count],
-                    ray,
-                    &pre,
-                    t_max,
-                    |_| {
-                        blocked = true;
-                        None
-                    },
-                );
-                if blocked {
+                let leaf = &self.primitives[start..start + count];
+                if leaf_hits(leaf, ray, &pre, t_max, |_| false) {
                     return true;
                 }
             }
