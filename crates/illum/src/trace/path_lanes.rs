@@ -120,7 +120,11 @@ pub fn render_jobs(
         return;
     }
     let mut lanes: [Option<Lane>; N] = std::array::from_fn(|_| None);
-    let mut next_job = 0;
+    // The camera samples not yet taken, in order.
+    let mut samples = (0..jobs).map(|job| {
+        let (ray, sampler) = start(job);
+        (job, ray, sampler)
+    });
     // Reused from one step to the next (an empty lane keeps the finite
     // values of its last vertex, which the loops compute on and discard).
     let mut v = Vertices::default();
@@ -129,9 +133,7 @@ pub fn render_jobs(
             scene,
             shading,
             &mut lanes,
-            &mut next_job,
-            jobs,
-            &mut start,
+            &mut samples,
             &mut done,
             rays,
             &mut v,
@@ -174,29 +176,18 @@ fn finish(slot: &mut Option<Lane>, done: &mut impl FnMut(usize, Spectrum)) {
 
 /// Brings each lane to its next Lambert vertex ([`advance`]) and puts the
 /// vertices in `v`; a lane stays empty only when no camera sample is left.
-#[allow(clippy::too_many_arguments)]
 fn arrive_all(
     scene: &Scene,
     shading: &Shading,
     lanes: &mut [Option<Lane>; N],
-    next_job: &mut usize,
-    jobs: usize,
-    start: &mut impl FnMut(usize) -> (Ray, PixelSampler),
+    samples: &mut impl Iterator<Item = (usize, Ray, PixelSampler)>,
     done: &mut impl FnMut(usize, Spectrum),
     rays: &mut RayCount,
     v: &mut Vertices,
 ) {
     v.live = [false; N];
-    let mut take = || {
-        let job = *next_job;
-        (job < jobs).then(|| {
-            *next_job += 1;
-            let (ray, sampler) = start(job);
-            (job, ray, sampler)
-        })
-    };
     for (i, slot) in lanes.iter_mut().enumerate() {
-        let Some((it, wo, lambert)) = advance(scene, shading, slot, &mut take, done, rays) else {
+        let Some((it, wo, lambert)) = advance(scene, shading, slot, samples, done, rays) else {
             continue;
         };
         // As shade::Surface: both normals towards the viewer.
@@ -228,13 +219,13 @@ fn arrive_all(
 /// segment and adds what it finds (`path::arrive`); at a surface other
 /// than Lambert the path is scattered at once (`path::scatter`) and goes
 /// on; a path that ends is handed in and the slot takes the next camera
-/// sample (`take`) at once, so that the lanes come to the loops full (and
+/// sample (from `samples`) at once, so that the lanes come to the loops full (and
 /// their branches are predictable). None: no camera sample is left.
 fn advance<'a>(
     scene: &Scene,
     shading: &'a Shading,
     slot: &mut Option<Lane>,
-    take: &mut impl FnMut() -> Option<(usize, Ray, PixelSampler)>,
+    samples: &mut impl Iterator<Item = (usize, Ray, PixelSampler)>,
     done: &mut impl FnMut(usize, Spectrum),
     rays: &mut RayCount,
 ) -> Option<(Interaction, Vec3, &'a Lambert)> {
@@ -242,7 +233,7 @@ fn advance<'a>(
         let lane = match slot {
             Some(lane) => lane,
             None => {
-                let (job, ray, sampler) = take()?;
+                let (job, ray, sampler) = samples.next()?;
                 slot.insert(Lane {
                     job,
                     path: path::Path::new(ray),
