@@ -65,10 +65,11 @@ impl Distribution1D {
     #[inline]
     pub fn sample_discrete(&self, u: f32) -> (usize, f32, f32) {
         let n = self.func.len();
-        // The last cell whose cdf is ≤ u: a scan for a few cells (an area
-        // light of two triangles), a binary search for many.
+        // The last cell whose cdf is ≤ u: for a few cells (an area light of
+        // two triangles) the count of the inner bounds ≤ u (the cdf does not
+        // decrease), without a branch on u; a binary search for many.
         let i = if n <= LINEAR_SEARCH {
-            self.cdf[1..n].iter().take_while(|&&c| c <= u).count()
+            self.cdf[1..n].iter().map(|&c| (c <= u) as usize).sum()
         } else {
             (self.cdf.partition_point(|&c| c <= u) - 1).min(n - 1)
         };

@@ -15,6 +15,7 @@
 //! its next vertex, so that the lanes come to the loops full.
 
 use std::f32::consts::FRAC_1_PI;
+use std::hint::select_unpredictable;
 
 use glam::{Vec2, Vec3};
 
@@ -190,12 +191,10 @@ fn arrive_all(
         let Some((it, wo, lambert)) = advance(scene, shading, slot, samples, done, rays) else {
             continue;
         };
-        // As shade::Surface: both normals towards the viewer.
-        let (ng, ns) = if it.ng.dot(wo) < 0.0 {
-            (-it.ng, -it.ns)
-        } else {
-            (it.ng, it.ns)
-        };
+        // As shade::Surface: both normals towards the viewer (a select, not
+        // a branch: which side a path meets is random).
+        let behind = it.ng.dot(wo) < 0.0;
+        let (ng, ns) = select_unpredictable(behind, (-it.ng, -it.ns), (it.ng, it.ns));
         let rho = lambert.reflectance;
         v.live[i] = true;
         v.p.set(i, it.p);
