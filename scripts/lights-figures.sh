@@ -37,4 +37,4 @@ for kind in point spot area directional ambient; do
   $I render "$T/$kind.toml" -o $D/$kind.png --res 400x200 --spp 64 --exposure $ev
 done
 $I render scenes/cook-vases.toml -o $D/cook-vases.png --spp 64
-$I render scenes/cornell-box.toml -o $D/cornell-direct.png --spp 256
+$I render scenes/cornell-box.toml --renderer direct -o $D/cornell-direct.png --spp 256
