@@ -64,7 +64,8 @@ pub(crate) const SHADOW_END: f32 = 1.0 - 1e-4;
 pub struct RayCount(pub u64);
 
 /// Whether `surface` sees the light `distance` away along the unit
-/// direction `wi` (V = 1); `distance` may be ∞ (a light at infinity).
+/// direction `wi` (V = 1), on the side of its normal `ng`; `distance` may
+/// be ∞ (a light at infinity).
 pub fn visible(
     scene: &Scene,
     surface: &Surface,
@@ -73,7 +74,8 @@ pub fn visible(
     rays: &mut RayCount,
 ) -> bool {
     rays.0 += 1;
-    !scene.occluded(&surface.spawn(wi), distance * SHADOW_END)
+    let from = surface.it.triangle;
+    !scene.occluded_from(&surface.spawn(wi), distance * SHADOW_END, from)
 }
 
 /// L_o towards `wo` (unit, world space, pointing away from the surface).
@@ -246,26 +248,28 @@ fn brdf_sampled_emission(
             continue;
         }
         rays.0 += 1;
-        let (light, le, reached) = match scene.intersect(&surface.spawn(wi), f32::INFINITY) {
-            Some(hit) => {
-                let Some(light) = scene.emitters[hit.object as usize] else {
-                    continue;
-                };
-                if hit.ng.dot(wi) >= 0.0 {
-                    continue; // the back of a one-sided emitter
+        let ray = surface.spawn(wi);
+        let (light, le, reached) =
+            match scene.intersect_from(&ray, f32::INFINITY, surface.it.triangle) {
+                Some(hit) => {
+                    let Some(light) = scene.emitters[hit.object as usize] else {
+                        continue;
+                    };
+                    if hit.ng.dot(wi) >= 0.0 {
+                        continue; // the back of a one-sided emitter
+                    }
+                    let le = shading.materials[hit.material as usize].emission;
+                    let reached = Reached::Surface {
+                        point: hit.p,
+                        normal: hit.ng,
+                    };
+                    (light, le, reached)
                 }
-                let le = shading.materials[hit.material as usize].emission;
-                let reached = Reached::Surface {
-                    point: hit.p,
-                    normal: hit.ng,
-                };
-                (light, le, reached)
-            }
-            None => match environment(scene, shading) {
-                Some((light, sky)) => (light, sky.radiance(wi), Reached::Infinity),
-                None => continue,
-            },
-        };
+                None => match environment(scene, shading) {
+                    Some((light, sky)) => (light, sky.radiance(wi), Reached::Infinity),
+                    None => continue,
+                },
+            };
         let pdf_light = shading.lights[light as usize].pdf_li(surface.it.p, wi, reached);
         let w = power_heuristic(s.pdf, pdf_light);
         l += s.f * le * (s.wi.z * w / (s.pdf * n as f32));

@@ -163,13 +163,15 @@ fn edge_functions<L: Lanes>(x: L, y: L) -> L {
 
 /// [`intersect_triangle`] of a and of b (with t_max lowered to a's hit, as
 /// when b is tested after a), both triangles in one register: a ray that
-/// misses both (the common case) is rejected by one branch.
+/// misses both (the common case) is rejected by one branch. A triangle
+/// whose `skip` is set is taken as missed.
 #[inline(always)]
 pub fn intersect_triangle_pair(
     r: &RayPrecomp,
     a: &Triangle,
     b: &Triangle,
     t_max: f32,
+    skip: [bool; 2],
 ) -> [Option<TriangleHit>; 2] {
     let [x, y, z] = r.shear(|k| F4x2::load(&a.rows[k as usize], &b.rows[k as usize]));
     let e = edge_functions(x, y);
@@ -181,7 +183,7 @@ pub fn intersect_triangle_pair(
         let half = |bits: u32| bits >> (4 * k) & VERTICES;
         (half(eq) == 0) & (half(lt) != 0) & (half(gt) != 0)
     };
-    let (miss_a, miss_b) = (misses(0), misses(1));
+    let (miss_a, miss_b) = (misses(0) | skip[0], misses(1) | skip[1]);
     if miss_a & miss_b {
         return [None, None];
     }
@@ -423,7 +425,7 @@ mod tests {
             let alone_a = intersect_triangle(&r, &a, t_max);
             let alone_b = intersect_triangle(&r, &b, alone_a.map_or(t_max, |h| h.t));
             let bits = |h: Option<TriangleHit>| h.map(|h| (h.t.to_bits(), h.b.map(f32::to_bits)));
-            let [pa, pb] = intersect_triangle_pair(&r, &a, &b, t_max);
+            let [pa, pb] = intersect_triangle_pair(&r, &a, &b, t_max, [false; 2]);
             assert_eq!(
                 (bits(pa), bits(pb)),
                 (bits(alone_a), bits(alone_b)),

@@ -52,6 +52,7 @@ use crate::sampling::{PixelSampler, multi_jitter};
 use crate::scene::{Interaction, Scene};
 use crate::shade::{Occlusion, RayCount, Shading, local_illumination};
 use crate::spectrum::Rgb;
+use crate::trace::bvh::TriangleRef;
 
 /// How a polygon is shaded.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -288,6 +289,7 @@ impl<'a> Rasterizer<'a> {
             ns: n,
             material,
             object: u32::MAX,
+            triangle: TriangleRef::NONE,
             t: 0.0,
         };
         // The same light sample points for every shaded point: area lights

@@ -23,7 +23,7 @@ use crate::light::{AmbientLight, AreaLight, Emitter, Source};
 use crate::raster::{Interpolation, ShadingMode};
 use crate::sampling::SamplerKind;
 use crate::spectrum::Spectrum;
-use crate::trace::bvh::{Bvh, Primitive, Shape};
+use crate::trace::bvh::{Bvh, Primitive, Shape, TriangleRef};
 
 /// The renderers a scene can ask for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -162,6 +162,9 @@ pub struct Interaction {
     pub material: u32,
     /// The object hit (an index into [`Scene::objects`]).
     pub object: u32,
+    /// The triangle hit, which a ray leaving this point need not test
+    /// (`TriangleRef::NONE` on a sphere or a disk).
+    pub triangle: TriangleRef,
     pub t: f32,
 }
 
@@ -373,11 +376,17 @@ impl Scene {
     /// The closest surface point on the ray with 0 < t < t_max.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Interaction> {
-        let hit = self.bvh.intersect(ray, t_max)?;
+        self.intersect_from(ray, t_max, TriangleRef::NONE)
+    }
+
+    /// [`Scene::intersect`] of a ray that leaves triangle `from`.
+    #[inline]
+    pub fn intersect_from(&self, ray: &Ray, t_max: f32, from: TriangleRef) -> Option<Interaction> {
+        let hit = self.bvh.intersect_from(ray, t_max, from)?;
         let obj = &self.objects[hit.geometry as usize];
         // The hit point is recomputed from the surface (not o + t·d, whose
         // error grows with the distance travelled), with a bound on its error.
-        let (p, p_error, ng, ns) = match &obj.geometry {
+        let (p, p_error, ng, ns, triangle) = match &obj.geometry {
             Geometry::Mesh(m) => {
                 let i = hit.index as usize;
                 let [p0, p1, p2] = m.triangle(i);
@@ -386,18 +395,24 @@ impl Scene {
                 let p_error = gamma(7) * ((b0 * p0).abs() + (b1 * p1).abs() + (b2 * p2).abs());
                 let ng = self.face_normals[self.first_face[hit.geometry as usize] as usize + i];
                 let ns = m.shading_normal(i, hit.b, ng);
-                (p, p_error, ng, if ns.dot(ng) < 0.0 { -ns } else { ns })
+                let ns = if ns.dot(ng) < 0.0 { -ns } else { ns };
+                let triangle = TriangleRef {
+                    geometry: hit.geometry,
+                    index: hit.index,
+                };
+                (p, p_error, ng, ns, triangle)
             }
             Geometry::Sphere(s) => {
                 let n = s.normal_at(ray.at(hit.t)).normalize();
                 let p = s.center + s.radius * n;
-                (p, gamma(5) * p.abs(), n, n)
+                (p, gamma(5) * p.abs(), n, n, TriangleRef::NONE)
             }
             Geometry::Disk(d) => {
                 // Back onto the plane: remove the error of o + t·d along n.
                 let p = ray.at(hit.t);
                 let p = p - (p - d.center).dot(d.normal) * d.normal;
-                (p, gamma(6) * (p.abs() + d.center.abs()), d.normal, d.normal)
+                let p_error = gamma(6) * (p.abs() + d.center.abs());
+                (p, p_error, d.normal, d.normal, TriangleRef::NONE)
             }
         };
         Some(Interaction {
@@ -407,6 +422,7 @@ impl Scene {
             ns,
             material: obj.material,
             object: hit.geometry,
+            triangle,
             t: hit.t,
         })
     }
@@ -415,6 +431,12 @@ impl Scene {
     #[inline]
     pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
         self.bvh.occluded(ray, t_max)
+    }
+
+    /// [`Scene::occluded`] of a ray that leaves triangle `from`.
+    #[inline]
+    pub fn occluded_from(&self, ray: &Ray, t_max: f32, from: TriangleRef) -> bool {
+        self.bvh.occluded_from(ray, t_max, from)
     }
 
     pub fn triangle_count(&self) -> usize {

@@ -28,6 +28,7 @@ use crate::sampling::PixelSampler;
 use crate::scene::{Interaction, Scene};
 use crate::shade::{RayCount, SHADOW_END, Shading, power_heuristic};
 use crate::spectrum::Spectrum;
+use crate::trace::bvh::TriangleRef;
 
 /// Paths in flight.
 const N: usize = 8;
@@ -100,6 +101,8 @@ struct Vertices {
     p_error: V3,
     /// Where rays leave the vertex.
     origin: V3,
+    /// The triangle the vertex is on, which its rays need not test.
+    from: [TriangleRef; N],
     /// The Lambert reflectance ρ / π per channel.
     f: [Lanes; 3],
 }
@@ -202,6 +205,7 @@ fn arrive_all(
         v.ns.set(i, ns);
         v.wo.set(i, wo);
         v.p_error.set(i, it.p_error);
+        v.from[i] = it.triangle;
         for (c, rho) in [rho.r, rho.g, rho.b].into_iter().enumerate() {
             v.f[c][i] = rho * FRAC_1_PI;
         }
@@ -426,7 +430,7 @@ fn add_terms(
         }
         rays.0 += 1;
         let shadow = Ray::new(v.origin.get(i), s.wi.get(i));
-        if !scene.occluded(&shadow, s.distance[i] * SHADOW_END) {
+        if !scene.occluded_from(&shadow, s.distance[i] * SHADOW_END, v.from[i]) {
             direct[i] += Spectrum::new(term[0][i], term[1][i], term[2][i]);
         }
     }
@@ -488,6 +492,7 @@ fn brdf_sample(
         };
         if goes_on {
             lane.path.ray = Ray::new(v.origin.get(i), next.get(i));
+            lane.path.from = v.from[i];
             lane.depth += 1;
         } else {
             finish(slot, done);

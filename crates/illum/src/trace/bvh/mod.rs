@@ -33,6 +33,32 @@ pub struct Primitive {
     pub index: u32,
 }
 
+/// A triangle of the scene, by its shape and its index in it: the one a
+/// ray leaves, which the ray cannot hit again. A ray that leaves a plane
+/// from a point offset to the side it goes to (`offset_ray_origin`) never
+/// comes back to it, so a traversal skips that triangle rather than test
+/// it and reject the hit at t ≈ 0: the same answer, less work.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TriangleRef {
+    pub geometry: u32,
+    pub index: u32,
+}
+
+impl TriangleRef {
+    /// No triangle (a camera ray, or a ray leaving a curved surface, which
+    /// it may meet again).
+    pub const NONE: Self = Self {
+        geometry: u32::MAX,
+        index: u32::MAX,
+    };
+}
+
+impl Default for TriangleRef {
+    fn default() -> Self {
+        Self::NONE
+    }
+}
+
 impl Primitive {
     pub fn bounds(&self) -> Bounds3 {
         match &self.shape {
@@ -43,6 +69,12 @@ impl Primitive {
             },
             Shape::Disk(d) => d.bounds(),
         }
+    }
+
+    /// Whether this is triangle `id`.
+    #[inline(always)]
+    fn is(&self, id: TriangleRef) -> bool {
+        self.geometry == id.geometry && self.index == id.index
     }
 
     /// The hit with 0 < t < t_max, if any.
@@ -73,13 +105,15 @@ impl Primitive {
 
 /// Hands each hit with t < t_max of a leaf's primitives, in order, to
 /// `found`, two triangles at a time where two follow each other
-/// (`intersect_triangle_pair`); after a hit t_max is its t. `found`
-/// returns whether to go on; returns whether it stopped the search.
+/// (`intersect_triangle_pair`), without testing the triangle `from` (the
+/// one the ray leaves); after a hit t_max is its t. `found` returns whether
+/// to go on; returns whether it stopped the search.
 #[inline(always)]
 fn leaf_hits(
     mut prims: &[Primitive],
     ray: &Ray,
     pre: &RayPrecomp,
+    from: TriangleRef,
     mut t_max: f32,
     mut found: impl FnMut(Hit) -> bool,
 ) -> bool {
@@ -97,10 +131,12 @@ fn leaf_hits(
                 rest @ ..,
             ] => {
                 // (b's hit is found with t_max lowered to a's.)
-                let [ha, hb] = intersect_triangle_pair(pre, a, b, t_max);
+                let skip = [p.is(from), q.is(from)];
+                let [ha, hb] = intersect_triangle_pair(pre, a, b, t_max, skip);
                 let hit = |p: &Primitive, h: Option<TriangleHit>| h.map(|h| p.hit(h.t, h.b));
                 ([hit(p, ha), hit(q, hb)], rest)
             }
+            [p, rest @ ..] if p.is(from) => ([None, None], rest),
             [p, rest @ ..] => ([p.intersect(ray, pre, t_max), None], rest),
             [] => return false,
         };
@@ -247,6 +283,64 @@ mod tests {
             assert_eq!(bvh.occluded(&ray, t_max), brute.is_some());
         }
         assert!(hits > 1000, "too few hits ({hits}) to test anything");
+    }
+
+    #[test]
+    fn a_ray_leaving_a_triangle_never_hits_it_so_skipping_it_changes_nothing() {
+        use crate::geometry::{gamma, offset_ray_origin};
+        let mut rng = Rng::new(9);
+        let prims = soup(&mut rng, 3000);
+        let bvh = Bvh::build(prims.clone());
+        let (mut hits, mut blocked) = (0, 0);
+        for k in 0..20_000 {
+            let i = (rng.u64() % 3000) as usize;
+            let Shape::Triangle(tri) = prims[i].shape else {
+                unreachable!("the first 3000 are triangles")
+            };
+            // A point of the triangle and its error bound, as the scene's
+            // hit record computes them, and a ray leaving it to one side
+            // (a fifth of them at grazing angles), from the offset origin.
+            let [p0, p1, p2] = tri.points();
+            let (u, v) = (rng.f32(), rng.f32());
+            let (u, v) = if u + v > 1.0 {
+                (1.0 - u, 1.0 - v)
+            } else {
+                (u, v)
+            };
+            let b = [1.0 - u - v, u, v];
+            let p = b[0] * p0 + b[1] * p1 + b[2] * p2;
+            let p_error = gamma(7) * ((b[0] * p0).abs() + (b[1] * p1).abs() + (b[2] * p2).abs());
+            let mut n = (p1 - p0).cross(p2 - p0).normalize();
+            if rng.f32() < 0.5 {
+                n = -n;
+            }
+            let w = rng.unit_vector();
+            let mut d = w - w.dot(n) * n; // in the plane
+            let lift = if k % 5 == 0 { 1e-4 } else { 1.0 };
+            d = (d.normalize_or_zero() + rng.range(1e-3, 1.0) * lift * n).normalize();
+            let ray = Ray::new(offset_ray_origin(p, p_error, n), d);
+            let from = TriangleRef {
+                geometry: 0,
+                index: i as u32,
+            };
+            let t_max = rng.range(0.05, 3.0);
+            let hit = bvh.intersect(&ray, t_max);
+            let own = |h: Hit| (h.geometry, h.index) == (from.geometry, from.index);
+            assert!(!hit.is_some_and(own), "ray {k} hit its own triangle");
+            let skipping = bvh.intersect_from(&ray, t_max, from);
+            assert_eq!(
+                hit.map(|h| (h.t, h.index)),
+                skipping.map(|h| (h.t, h.index))
+            );
+            let occluded = bvh.occluded(&ray, t_max);
+            assert_eq!(occluded, bvh.occluded_from(&ray, t_max, from));
+            hits += hit.is_some() as u32;
+            blocked += occluded as u32;
+        }
+        assert!(
+            hits > 1000 && blocked > 1000,
+            "{hits} hits, {blocked} blocked"
+        );
     }
 
     #[test]
