@@ -10,8 +10,9 @@ use glam::Vec2;
 
 use crate::sampling::ONE_MINUS_EPSILON;
 
-/// Up to this many cells `sample_discrete` scans the cdf instead of
-/// searching it by halves (fewer instructions; the same cell).
+/// Up to this many cells `sample_discrete` compares u with all the inner
+/// bounds of the cdf at once instead of searching them by halves (fewer
+/// instructions, no branch on u; the same cell).
 const LINEAR_SEARCH: usize = 8;
 
 /// A piecewise-constant density proportional to non-negative weights.
@@ -20,6 +21,9 @@ pub struct Distribution1D {
     func: Vec<f32>,
     /// cdf[i] = Σ_{j<i} f_j / Σf; cdf[n] = 1.
     cdf: Vec<f32>,
+    /// For n ≤ [`LINEAR_SEARCH`] cells, the inner bounds cdf[1..n] padded
+    /// with +∞ (which no u reaches).
+    few: Option<[f32; LINEAR_SEARCH]>,
     /// Σf / n, the integral of the step function over [0, 1).
     integral: f32,
 }
@@ -40,10 +44,17 @@ impl Distribution1D {
         if sum <= 0.0 {
             return None;
         }
-        let n = func.len() as f64;
+        let n = func.len();
+        let cdf: Vec<f32> = cdf.iter().map(|&c| (c / sum) as f32).collect();
+        let few = (n <= LINEAR_SEARCH).then(|| {
+            let mut bounds = [f32::INFINITY; LINEAR_SEARCH];
+            bounds[..n - 1].copy_from_slice(&cdf[1..n]);
+            bounds
+        });
         Some(Self {
-            cdf: cdf.iter().map(|&c| (c / sum) as f32).collect(),
-            integral: (sum / n) as f32,
+            cdf,
+            few,
+            integral: (sum / n as f64) as f32,
             func,
         })
     }
@@ -68,8 +79,8 @@ impl Distribution1D {
         // The last cell whose cdf is ≤ u: for a few cells (an area light of
         // two triangles) the count of the inner bounds ≤ u (the cdf does not
         // decrease), without a branch on u; a binary search for many.
-        let i = if n <= LINEAR_SEARCH {
-            self.cdf[1..n].iter().map(|&c| (c <= u) as usize).sum()
+        let i = if let Some(bounds) = &self.few {
+            bounds.iter().map(|&c| (c <= u) as usize).sum()
         } else {
             (self.cdf.partition_point(|&c| c <= u) - 1).min(n - 1)
         };

@@ -424,10 +424,12 @@ fn add_terms(
         ok[i] =
             v.live[i] & s.sampled[i] & !(cos <= 0.0 || cos_g <= 0.0 || black(value)) & !black(f);
     }
-    for i in 0..N {
-        if !ok[i] {
-            continue;
-        }
+    // The lanes that need a shadow ray, one after the other (a loop over
+    // their bits: one branch per ray rather than one per lane).
+    let mut todo = (0..N).fold(0u32, |m, i| m | (ok[i] as u32) << i);
+    while todo != 0 {
+        let i = todo.trailing_zeros() as usize;
+        todo &= todo - 1;
         rays.0 += 1;
         let shadow = Ray::new(v.origin.get(i), s.wi.get(i));
         if !scene.occluded_from(&shadow, s.distance[i] * SHADOW_END, v.from[i]) {
