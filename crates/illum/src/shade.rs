@@ -248,28 +248,27 @@ fn brdf_sampled_emission(
             continue;
         }
         rays.0 += 1;
-        let ray = surface.spawn(wi);
-        let (light, le, reached) =
-            match scene.intersect_from(&ray, f32::INFINITY, surface.it.triangle) {
-                Some(hit) => {
-                    let Some(light) = scene.emitters[hit.object as usize] else {
-                        continue;
-                    };
-                    if hit.ng.dot(wi) >= 0.0 {
-                        continue; // the back of a one-sided emitter
-                    }
-                    let le = shading.materials[hit.material as usize].emission;
-                    let reached = Reached::Surface {
-                        point: hit.p,
-                        normal: hit.ng,
-                    };
-                    (light, le, reached)
+        let hit = scene.intersect_from(&surface.spawn(wi), f32::INFINITY, surface.it.triangle);
+        let (light, le, reached) = match hit {
+            Some(hit) => {
+                let Some(light) = scene.emitters[hit.object as usize] else {
+                    continue;
+                };
+                if hit.ng.dot(wi) >= 0.0 {
+                    continue; // the back of a one-sided emitter
                 }
-                None => match environment(scene, shading) {
-                    Some((light, sky)) => (light, sky.radiance(wi), Reached::Infinity),
-                    None => continue,
-                },
-            };
+                let le = shading.materials[hit.material as usize].emission;
+                let reached = Reached::Surface {
+                    point: hit.p,
+                    normal: hit.ng,
+                };
+                (light, le, reached)
+            }
+            None => match environment(scene, shading) {
+                Some((light, sky)) => (light, sky.radiance(wi), Reached::Infinity),
+                None => continue,
+            },
+        };
         let pdf_light = shading.lights[light as usize].pdf_li(surface.it.p, wi, reached);
         let w = power_heuristic(s.pdf, pdf_light);
         l += s.f * le * (s.wi.z * w / (s.pdf * n as f32));

@@ -396,11 +396,7 @@ impl Scene {
                 let ng = self.face_normals[self.first_face[hit.geometry as usize] as usize + i];
                 let ns = m.shading_normal(i, hit.b, ng);
                 let ns = if ns.dot(ng) < 0.0 { -ns } else { ns };
-                let triangle = TriangleRef {
-                    geometry: hit.geometry,
-                    index: hit.index,
-                };
-                (p, p_error, ng, ns, triangle)
+                (p, p_error, ng, ns, hit.triangle())
             }
             Geometry::Sphere(s) => {
                 let n = s.normal_at(ray.at(hit.t)).normalize();

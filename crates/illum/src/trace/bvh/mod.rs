@@ -161,6 +161,17 @@ pub struct Hit {
     pub b: [f32; 3],
 }
 
+impl Hit {
+    /// The primitive hit, as a [`TriangleRef`] (which names a triangle
+    /// only where the hit is on one).
+    pub fn triangle(&self) -> TriangleRef {
+        TriangleRef {
+            geometry: self.geometry,
+            index: self.index,
+        }
+    }
+}
+
 /// Children per node of the flattened hierarchy.
 const WIDTH: usize = 8;
 
@@ -325,8 +336,10 @@ mod tests {
             };
             let t_max = rng.range(0.05, 3.0);
             let hit = bvh.intersect(&ray, t_max);
-            let own = |h: Hit| (h.geometry, h.index) == (from.geometry, from.index);
-            assert!(!hit.is_some_and(own), "ray {k} hit its own triangle");
+            assert!(
+                hit.is_none_or(|h| h.triangle() != from),
+                "ray {k} hit its own triangle"
+            );
             let skipping = bvh.intersect_from(&ray, t_max, from);
             assert_eq!(
                 hit.map(|h| (h.t, h.index)),
