@@ -11,12 +11,31 @@ fn illum(args: &[&str], dir: &Path) -> Output {
         .expect("run illum")
 }
 
-/// A fresh empty folder for one test.
-fn workdir(name: &str) -> PathBuf {
+/// A fresh empty folder for one test, removed when the test passes (kept
+/// for a look when it fails).
+struct Workdir(PathBuf);
+
+impl std::ops::Deref for Workdir {
+    type Target = Path;
+
+    fn deref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl Drop for Workdir {
+    fn drop(&mut self) {
+        if !std::thread::panicking() {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
+}
+
+fn workdir(name: &str) -> Workdir {
     let dir = std::env::temp_dir().join(format!("illum-cli-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
-    dir
+    Workdir(dir)
 }
 
 fn scenes_dir() -> PathBuf {
