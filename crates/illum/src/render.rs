@@ -10,7 +10,7 @@ use glam::Vec2;
 use rayon::prelude::*;
 
 use crate::film::Film;
-use crate::sampling::PixelSampler;
+use crate::sampling::{PixelSampler, Strata};
 use crate::scene::{RendererKind, Scene};
 use crate::shade::{RayCount, Shading};
 use crate::spectral::SpectralScene;
@@ -256,11 +256,18 @@ fn tile_pixels(
     })
 }
 
-/// Camera sample `s` of pixel (x, y): its camera ray and its sampler.
+/// Camera sample `s` of pixel (x, y), whose samples are stratified in
+/// `strata`: its camera ray and its sampler.
 #[inline(always)]
-fn camera_sample(scene: &Scene, x: u32, y: u32, s: u32) -> (crate::geometry::Ray, PixelSampler) {
+fn camera_sample(
+    scene: &Scene,
+    strata: Strata,
+    x: u32,
+    y: u32,
+    s: u32,
+) -> (crate::geometry::Ray, PixelSampler) {
     let pixel = y as u64 * scene.camera.width as u64 + x as u64;
-    let sampler = PixelSampler::new(scene.settings.seed, pixel, s, scene.settings.spp)
+    let sampler = PixelSampler::in_strata(scene.settings.seed, pixel, s, strata)
         .with_kind(scene.settings.sampler);
     let film_point = Vec2::new(x as f32, y as f32) + sampler.pixel_offset();
     (scene.camera.ray(film_point), sampler)
@@ -279,10 +286,11 @@ fn render_tile_one_by_one(
     let mut spectral = SpectralScene::default();
     let mut taken = 0;
     let pixels: Vec<_> = tile_pixels(tile, samples).collect();
+    let strata = Strata::new(scene.settings.spp);
     for (tx, ty, samples) in pixels {
         taken += samples.len() as u64;
         for s in samples {
-            let (ray, mut sampler) = camera_sample(scene, x0 + tx, y0 + ty, s);
+            let (ray, mut sampler) = camera_sample(scene, strata, x0 + tx, y0 + ty, s);
             let l = if scene.settings.spectral {
                 let w = SampledWavelengths::visible(sampler.next_1d() as f64);
                 spectral.update(scene, &w);
@@ -313,9 +321,10 @@ fn render_tile_in_lanes(
     for (tx, ty, samples) in tile_pixels(tile, samples) {
         jobs.extend(samples.map(|s| (tx, ty, s)));
     }
+    let strata = Strata::new(scene.settings.spp);
     let start = |job: usize| {
         let (tx, ty, s) = jobs[job];
-        camera_sample(scene, x0 + tx, y0 + ty, s)
+        camera_sample(scene, strata, x0 + tx, y0 + ty, s)
     };
     let mut l = vec![crate::spectrum::Spectrum::BLACK; jobs.len()];
     let mut rays = RayCount::default();

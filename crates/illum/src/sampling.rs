@@ -71,21 +71,37 @@ pub fn permute(i: u32, len: u32, p: u32) -> u32 {
     }
 }
 
-/// The factor pair m·n = N with m the largest divisor of N not above √N.
-fn grid(n: u32) -> (u32, u32) {
-    let mut m = (n as f64).sqrt() as u32;
-    while m > 1 && !n.is_multiple_of(m) {
-        m -= 1;
-    }
-    let m = m.max(1);
-    (m, n / m)
+/// The N = m·n samples of a pixel (or of one light at one point) and the
+/// m × n grid they are stratified in: m the largest divisor of N not above
+/// √N. Made once per render (or per light sample) rather than once per
+/// sample: finding m takes a square root and divisions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Strata {
+    count: u32,
+    m: u32,
+    n: u32,
 }
 
-/// Sample `s` of `count` correlated multi-jittered points in [0, 1)² for
-/// pattern `p` (one pattern per pixel).
+impl Strata {
+    pub fn new(count: u32) -> Self {
+        let mut m = (count as f64).sqrt() as u32;
+        while m > 1 && !count.is_multiple_of(m) {
+            m -= 1;
+        }
+        let m = m.max(1);
+        Self {
+            count,
+            m,
+            n: count / m,
+        }
+    }
+}
+
+/// Sample `s` of the correlated multi-jittered points of `strata` in
+/// [0, 1)² for pattern `p` (one pattern per pixel).
 #[inline]
-pub fn multi_jitter(s: u32, count: u32, p: u32) -> Vec2 {
-    let (m, n) = grid(count);
+pub fn multi_jitter(s: u32, strata: Strata, p: u32) -> Vec2 {
+    let Strata { count, m, n } = strata;
     let s = permute(s, count, p.wrapping_mul(0x51ED_270B));
     let (col, row) = (s % m, s / m);
     let sx = permute(col, m, p.wrapping_mul(0xA511_E9B3));
@@ -182,7 +198,7 @@ pub struct PixelSampler {
     /// of the pixel area and its Sobol scrambles), shared by its samples.
     pattern: u64,
     sample: u32,
-    count: u32,
+    strata: Strata,
     dimension: u64,
     kind: SamplerKind,
 }
@@ -192,11 +208,17 @@ const GOLDEN: u64 = 0x9E37_79B9_7F4A_7C15;
 
 impl PixelSampler {
     pub fn new(seed: u64, pixel: u64, sample: u32, count: u32) -> Self {
+        Self::in_strata(seed, pixel, sample, Strata::new(count))
+    }
+
+    /// [`PixelSampler::new`] with the pixel's strata made beforehand.
+    #[inline]
+    pub fn in_strata(seed: u64, pixel: u64, sample: u32, strata: Strata) -> Self {
         Self {
             stream: hash4(pixel, sample as u64, 0x5EED_57EA, seed),
             pattern: hash4(pixel, 0, 0x9A77_E64E, seed),
             sample,
-            count,
+            strata,
             dimension: 2,
             kind: SamplerKind::Independent,
         }
@@ -222,8 +244,9 @@ impl PixelSampler {
     fn sobol_pair(&mut self) -> Vec2 {
         let h = mix64(self.pattern ^ self.dimension.wrapping_mul(GOLDEN));
         self.dimension += 2;
-        let index = permute(self.sample, self.count, h as u32);
-        let bits = u32::BITS - self.count.saturating_sub(1).leading_zeros();
+        let count = self.strata.count;
+        let index = permute(self.sample, count, h as u32);
+        let bits = u32::BITS - count.saturating_sub(1).leading_zeros();
         let (x, y) = sobol_2d_reversed(index, bits);
         Vec2::new(
             fraction(owen_scramble(x, (h >> 32) as u32)),
@@ -233,7 +256,7 @@ impl PixelSampler {
 
     /// The position inside the pixel, in [0, 1)².
     pub fn pixel_offset(&self) -> Vec2 {
-        multi_jitter(self.sample, self.count, self.pattern as u32)
+        multi_jitter(self.sample, self.strata, self.pattern as u32)
     }
 
     /// The next uniform number in [0, 1).
@@ -259,6 +282,7 @@ impl PixelSampler {
     pub fn stratified_2d(&mut self, n: u32) -> impl Iterator<Item = Vec2> + use<> {
         let h = self.next_bits();
         let sobol = (n == 1 && self.kind == SamplerKind::Sobol).then(|| self.sobol_pair());
+        let strata = Strata::new(n);
         (0..n).map(move |k| {
             if let Some(p) = sobol {
                 p
@@ -266,7 +290,7 @@ impl PixelSampler {
                 // One point: two independent numbers from the hash's bits.
                 Vec2::new(unit(h >> 40), unit(h >> 16))
             } else {
-                multi_jitter(k, n, h as u32)
+                multi_jitter(k, strata, h as u32)
             }
         })
     }
@@ -293,9 +317,10 @@ mod tests {
     #[test]
     fn multi_jitter_is_stratified_in_cells_rows_and_columns() {
         for count in [1u32, 4, 6, 7, 16, 64, 100] {
-            let (m, n) = grid(count);
+            let strata = Strata::new(count);
+            let (m, n) = (strata.m, strata.n);
             assert_eq!(m * n, count);
-            let pts: Vec<Vec2> = (0..count).map(|s| multi_jitter(s, count, 12345)).collect();
+            let pts: Vec<Vec2> = (0..count).map(|s| multi_jitter(s, strata, 12345)).collect();
             let mut cells = vec![0; count as usize];
             let mut cols = vec![0; count as usize];
             let mut rows = vec![0; count as usize];

@@ -48,7 +48,7 @@ use tile::{Paint, TriangleId};
 use crate::film::Film;
 use crate::lanes::{F8, Lane, WIDTH};
 use crate::render::RenderStats;
-use crate::sampling::{PixelSampler, multi_jitter};
+use crate::sampling::{PixelSampler, Strata, multi_jitter};
 use crate::scene::{Interaction, Scene};
 use crate::shade::{Occlusion, RayCount, Shading, local_illumination};
 use crate::spectrum::Rgb;
@@ -212,12 +212,13 @@ impl<'a> Rasterizer<'a> {
     /// lights and camera).
     pub fn with_mesh(scene: &'a Scene, settings: RasterSettings, mesh: RasterMesh) -> Self {
         let spp = settings.spp.max(1);
+        let strata = Strata::new(spp);
         let samples = (0..spp)
             .map(|s| {
                 let p = if spp == 1 {
                     Vec2::splat(0.5)
                 } else {
-                    multi_jitter(s, spp, 0x5EED)
+                    multi_jitter(s, strata, 0x5EED)
                 };
                 let q = |v: f32| ((v * 256.0) as i64).clamp(0, 255);
                 (q(p.x), q(p.y))
