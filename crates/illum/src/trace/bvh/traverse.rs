@@ -83,10 +83,11 @@ impl RayBox {
             // SAFETY: a row holds eight f32 values.
             unsafe { _mm256_loadu_ps(row.as_ptr()) }
         };
+        let [o, inv] = broadcast(self);
         for axis in 0..3 {
             let (near, far) = self.rows(axis);
             let (near, far) = (load(&n.bounds[near]), load(&n.bounds[far]));
-            let (o, inv) = (_mm256_set1_ps(self.o[axis]), _mm256_set1_ps(self.inv[axis]));
+            let (o, inv) = (o[axis], inv[axis]);
             let a = _mm256_mul_ps(_mm256_sub_ps(near, o), inv);
             let b = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(far, o), inv), robust);
             t0 = _mm256_max_ps(a, t0);
@@ -98,6 +99,44 @@ impl RayBox {
         unsafe { _mm256_storeu_ps(t.as_mut_ptr(), t0) };
         (t, hit)
     }
+}
+
+/// The ray's origin and 1/d, each component in the eight lanes of an AVX
+/// register, loaded from `rb` at each use (six `vbroadcastss` from memory,
+/// one load each). Written as `asm!` (without `pure`) so that the compiler
+/// cannot hoist them out of the traversal loop: hoisted, the six registers
+/// are more than the loop has free, so they were stored to the stack for
+/// every ray and loaded from there at every node, and the pointers to the
+/// scalars would take six general registers (docs/benchmarks.md, "The box
+/// test's broadcasts").
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+#[inline]
+fn broadcast(rb: &RayBox) -> [[std::arch::x86_64::__m256; 3]; 2] {
+    let (ox, oy, oz, ix, iy, iz);
+    // SAFETY: the function requires AVX, and the asm reads the six f32 of
+    // `o` and `inv` behind a reference to the struct that holds them.
+    unsafe {
+        std::arch::asm!(
+            "vbroadcastss {ox}, dword ptr [{p} + {o}]",
+            "vbroadcastss {oy}, dword ptr [{p} + {o} + 4]",
+            "vbroadcastss {oz}, dword ptr [{p} + {o} + 8]",
+            "vbroadcastss {ix}, dword ptr [{p} + {i}]",
+            "vbroadcastss {iy}, dword ptr [{p} + {i} + 4]",
+            "vbroadcastss {iz}, dword ptr [{p} + {i} + 8]",
+            p = in(reg) rb,
+            o = const std::mem::offset_of!(RayBox, o),
+            i = const std::mem::offset_of!(RayBox, inv),
+            ox = out(ymm_reg) ox,
+            oy = out(ymm_reg) oy,
+            oz = out(ymm_reg) oz,
+            ix = out(ymm_reg) ix,
+            iy = out(ymm_reg) iy,
+            iz = out(ymm_reg) iz,
+            options(readonly, nostack, preserves_flags),
+        );
+    }
+    [[ox, oy, oz], [ix, iy, iz]]
 }
 
 /// A stack entry: a child slot's target (node index or first primitive)
