@@ -3,11 +3,11 @@
 //! function of (pixel, sample, dimension, seed) and every pixel sums its own
 //! samples in order, so the image is bit-identical for any number of threads.
 
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::{Condvar, Mutex};
 use std::time::{Duration, Instant};
 
 use glam::Vec2;
-use rayon::prelude::*;
 
 use crate::film::Film;
 use crate::sampling::{PixelSampler, Strata};
@@ -129,6 +129,11 @@ impl Default for Progressive<'_> {
 /// complete render has the bits of a single pass), until all `spp` are
 /// taken or `stop` says so; a tile already started is finished. The
 /// stats count the samples taken. `progress(done, total)` counts samples.
+///
+/// The threads take the tiles' passes in order, pass 0 of every tile,
+/// then pass 1, …, one at a time; a tile's pass waits for its previous
+/// one. So no thread waits for the others at the end of a pass: it goes
+/// on with the next pass's first tiles.
 pub fn render_progressive(
     scene: &Scene,
     options: &Progressive,
@@ -147,7 +152,7 @@ pub fn render_progressive(
         .collect();
     let spp = scene.settings.spp;
     let total = w as u64 * (y1 - y0) as u64 * spp as u64;
-    let mut films: Vec<(Film, u64)> = tiles
+    let states: Vec<(Mutex<TileState>, Condvar)> = tiles
         .iter()
         .map(|&(x0, y0)| {
             let (tw, th) = (TILE.min(w - x0), TILE.min(h - y0));
@@ -155,52 +160,73 @@ pub fn render_progressive(
                 Some(r) => r.crop(x0, y0, tw, th),
                 None => Film::new(tw, th),
             };
-            (film, 0)
+            let state = TileState {
+                film,
+                rays: 0,
+                passes: 0,
+            };
+            (Mutex::new(state), Condvar::new())
         })
         .collect();
-    let taken = |films: &[(Film, u64)]| -> u64 { films.iter().map(|(f, _)| f.taken_total()).sum() };
-    let done = AtomicU64::new(taken(&films));
-    let mut last_checkpoint = Instant::now();
-    let assemble = |films: &[(Film, u64)]| {
+    let lock = |t: usize| states[t].0.lock().expect("a tile's lock");
+    let taken = || -> u64 { (0..tiles.len()).map(|t| lock(t).film.taken_total()).sum() };
+    let done = AtomicU64::new(taken());
+    let assemble = || {
         let mut film = Film::new(w, h);
-        for (&(x0, y0), (tile, _)) in tiles.iter().zip(films) {
-            film.merge_tile(x0, y0, tile);
+        for (t, &(x0, y0)) in tiles.iter().enumerate() {
+            film.merge_tile(x0, y0, &lock(t).film);
         }
         film
     };
     // Passes of at most 16 samples per pixel: a stop waits at most for the
-    // tiles in progress of one pass.
+    // tiles in progress.
     let pass = spp.div_ceil(16).clamp(1, 16);
-    let mut s0 = 0;
-    while s0 < spp && !stop.now(start) {
-        let s1 = (s0 + pass).min(spp);
-        films
-            .par_iter_mut()
-            .zip(&tiles)
-            // One tile per job: rayon would otherwise give a thread runs of
-            // up to 16 tiles as single pieces the other cannot steal, and
-            // at the end of a pass one thread would wait for the other.
-            .with_max_len(1)
-            .for_each(|((tile, rays), &(x0, y0))| {
-                if stop.now(start) {
-                    return;
+    let passes = spp.div_ceil(pass) as usize;
+    let jobs = passes * tiles.len();
+    let next = AtomicUsize::new(0);
+    // Per pass, its tiles done (a checkpoint is taken after a whole pass).
+    let finished: Vec<AtomicUsize> = (0..passes).map(|_| AtomicUsize::new(0)).collect();
+    let last_checkpoint = Mutex::new(Instant::now());
+    let work = || {
+        while !stop.now(start) {
+            let job = next.fetch_add(1, Ordering::Relaxed);
+            if job >= jobs {
+                return;
+            }
+            let (k, t) = (job / tiles.len(), job % tiles.len());
+            let (x0, y0) = tiles[t];
+            let (_, turn) = &states[t];
+            let mut state = lock(t);
+            while state.passes < k {
+                state = turn.wait(state).expect("a tile's lock");
+            }
+            let s0 = k as u32 * pass;
+            let (r, n) = render_tile(scene, x0, y0, s0..(s0 + pass).min(spp), &mut state.film);
+            state.rays += r;
+            state.passes += 1;
+            drop(state);
+            turn.notify_all();
+            progress(done.fetch_add(n, Ordering::Relaxed) + n, total);
+            if let Some((interval, save)) = options.checkpoint
+                && finished[k].fetch_add(1, Ordering::AcqRel) + 1 == tiles.len()
+                && k + 1 < passes
+            {
+                let mut last = last_checkpoint.lock().expect("the checkpoint's lock");
+                if last.elapsed() >= interval {
+                    save(&assemble());
+                    *last = Instant::now();
                 }
-                let (r, n) = render_tile(scene, x0, y0, s0..s1, tile);
-                *rays += r;
-                progress(done.fetch_add(n, Ordering::Relaxed) + n, total);
-            });
-        s0 = s1;
-        if let Some((interval, save)) = options.checkpoint
-            && s0 < spp
-            && last_checkpoint.elapsed() >= interval
-        {
-            save(&assemble(&films));
-            last_checkpoint = Instant::now();
+            }
         }
-    }
-    let film = assemble(&films);
-    let rays = films.iter().map(|(_, r)| r).sum();
-    let samples = taken(&films);
+    };
+    rayon::scope(|s| {
+        for _ in 0..rayon::current_num_threads() {
+            s.spawn(|_| work());
+        }
+    });
+    let film = assemble();
+    let rays = (0..tiles.len()).map(|t| lock(t).rays).sum();
+    let samples = taken();
     (
         film,
         RenderStats {
@@ -209,6 +235,13 @@ pub fn render_progressive(
             elapsed: start.elapsed(),
         },
     )
+}
+
+/// A tile's accumulation, the rays traced for it and its passes done.
+struct TileState {
+    film: Film,
+    rays: u64,
+    passes: usize,
 }
 
 /// The radiance of one camera sample with the scene's renderer.
