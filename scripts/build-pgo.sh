@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # A profile-guided build of illum (docs/benchmarks.md, "Profile-guided
-# build"): about a tenth fewer instructions and a tenth less time than
-# `cargo build --release`, with the same images (a profile changes which
-# branches are laid out straight and what is inlined, never the arithmetic).
+# build"), with the same images as `cargo build --release` (a profile
+# changes which branches are laid out straight and what is inlined, never
+# the arithmetic). It is faster on some renders (the direct renderer on
+# scenes/default.toml by about a tenth) and not on others (the Cornell box
+# path tracer, 2 % slower since e32ea1a): measure your own scene.
 #
 # 1. An instrumented build (target/pgo-generate).
 # 2. A training run: every scene under scenes/ with the path, direct and
