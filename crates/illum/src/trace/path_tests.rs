@@ -120,6 +120,38 @@ fn a_white_lambert_sphere_vanishes_in_a_white_furnace() {
 }
 
 #[test]
+fn an_energy_conserving_microfacet_sphere_is_no_brighter_than_its_white_furnace() {
+    // Under a uniform environment of radiance 1, a convex surface (which
+    // never sees itself) has L_o(ω_o) = ∫ f_r cos θ_i dω_i, its albedo,
+    // which is at most 1 for a BRDF that conserves energy. F = 1 (Schlick
+    // with F₀ = 1), so only D and G lose light; as m → 0 the facets tend to
+    // a perfect mirror of albedo 1, so at m = 0.05 little is lost.
+    let eye = Vec3::new(0.0, 0.0, 4.0);
+    for d in ["beckmann", "ggx"] {
+        for g in ["smith", "v-groove"] {
+            for m in [0.05f32, 0.3, 0.8] {
+                let text = format!(
+                    "[camera]\neye = [0, 0, 4]\nlook_at = [0, 0, 0]\n[render]\nrenderer = \"path\"\nmax_depth = 16\n\
+                     [[material]]\nname = \"facets\"\nmodel = \"cook-torrance\"\ndistribution = \"{d}\"\n\
+                     shadowing = \"{g}\"\nroughness = {m}\nf0 = 1\n\
+                     [[light]]\ntype = \"environment\"\nradiance = 1\n\
+                     [[shape]]\ntype = \"sphere\"\ncenter = [0, 0, 0]\nradius = 1\nmaterial = \"facets\"\n"
+                );
+                let got = estimate(&scene(&text), eye, 4000, |r| {
+                    let target = 0.95 * Vec3::new(r.range(-0.7, 0.7), r.range(-0.7, 0.7), 0.0);
+                    (target - eye).normalize()
+                });
+                let what = format!("{d}, {g}, m = {m}: {} ± {}", got.0, got.1);
+                assert!(got.0 <= 1.0 + 4.0 * got.1, "brighter than the sky: {what}");
+                if m == 0.05 {
+                    assert!(got.0 > 0.95, "nearly a mirror: {what}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
 fn with_two_segments_the_path_tracer_is_the_direct_renderer() {
     // Direct light from an area light and a point light on a rough copper
     // floor and a Lambert sphere; no ambient term.
