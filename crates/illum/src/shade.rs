@@ -74,8 +74,7 @@ pub fn visible(
     rays: &mut RayCount,
 ) -> bool {
     rays.0 += 1;
-    let from = surface.it.triangle;
-    !scene.occluded_from(&surface.spawn(wi), distance * SHADOW_END, from)
+    !scene.occluded(&surface.spawn(wi), distance * SHADOW_END)
 }
 
 /// L_o towards `wo` (unit, world space, pointing away from the surface).
@@ -190,9 +189,11 @@ impl<'a> Surface<'a> {
         }
     }
 
-    /// A ray leaving the surface on the viewer's side in direction `wi`.
+    /// A ray leaving the surface on the viewer's side in direction `wi`
+    /// (which need not test the surface's triangle).
     pub fn spawn(&self, wi: Vec3) -> Ray {
-        Ray::new(offset_ray_origin(self.it.p, self.it.p_error, self.ng), wi)
+        let o = offset_ray_origin(self.it.p, self.it.p_error, self.ng);
+        Ray::leaving(o, wi, self.it.triangle)
     }
 }
 
@@ -248,8 +249,7 @@ fn brdf_sampled_emission(
             continue;
         }
         rays.0 += 1;
-        let hit = scene.intersect_from(&surface.spawn(wi), f32::INFINITY, surface.it.triangle);
-        let (light, le, reached) = match hit {
+        let (light, le, reached) = match scene.intersect(&surface.spawn(wi), f32::INFINITY) {
             Some(hit) => {
                 let Some(light) = scene.emitters[hit.object as usize] else {
                     continue;

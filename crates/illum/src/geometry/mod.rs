@@ -18,7 +18,7 @@ pub use disk::Disk;
 pub use frame::Frame;
 pub use mesh::Mesh;
 pub use offset::{gamma, offset_ray_origin};
-pub use ray::Ray;
+pub use ray::{Ray, TriangleRef};
 pub use sphere::Sphere;
 pub use transform::Transform;
 pub use triangle::{

@@ -46,13 +46,13 @@ use setup::{Projection, ScreenTriangle, ScreenVertex};
 use tile::{Paint, TriangleId};
 
 use crate::film::Film;
+use crate::geometry::TriangleRef;
 use crate::lanes::{F8, Lane, WIDTH};
 use crate::render::RenderStats;
 use crate::sampling::{PixelSampler, Strata, multi_jitter};
 use crate::scene::{Interaction, Scene};
 use crate::shade::{Occlusion, RayCount, Shading, local_illumination};
 use crate::spectrum::Rgb;
-use crate::trace::bvh::TriangleRef;
 
 /// How a polygon is shaded.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -18,12 +18,12 @@ use glam::Vec3;
 
 use crate::brdf::Model;
 use crate::error::{Error, Result};
-use crate::geometry::{Disk, Mesh, Ray, Sphere, gamma};
+use crate::geometry::{Disk, Mesh, Ray, Sphere, TriangleRef, gamma};
 use crate::light::{AmbientLight, AreaLight, Emitter, Source};
 use crate::raster::{Interpolation, ShadingMode};
 use crate::sampling::SamplerKind;
 use crate::spectrum::Spectrum;
-use crate::trace::bvh::{Bvh, Primitive, Shape, TriangleRef};
+use crate::trace::bvh::{Bvh, Primitive, Shape};
 
 /// The renderers a scene can ask for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -373,16 +373,11 @@ impl Scene {
         }
     }
 
-    /// The closest surface point on the ray with 0 < t < t_max.
+    /// The closest surface point on the ray with 0 < t < t_max (not on the
+    /// triangle the ray leaves, `ray.from`).
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Interaction> {
-        self.intersect_from(ray, t_max, TriangleRef::NONE)
-    }
-
-    /// [`Scene::intersect`] of a ray that leaves triangle `from`.
-    #[inline]
-    pub fn intersect_from(&self, ray: &Ray, t_max: f32, from: TriangleRef) -> Option<Interaction> {
-        let hit = self.bvh.intersect_from(ray, t_max, from)?;
+        let hit = self.bvh.intersect(ray, t_max)?;
         let obj = &self.objects[hit.geometry as usize];
         // The hit point is recomputed from the surface (not o + t·d, whose
         // error grows with the distance travelled), with a bound on its error.
@@ -423,16 +418,11 @@ impl Scene {
         })
     }
 
-    /// Whether anything blocks the segment o + t·d, 0 < t < t_max.
+    /// Whether anything blocks the segment o + t·d, 0 < t < t_max (but the
+    /// triangle the ray leaves, `ray.from`).
     #[inline]
     pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
         self.bvh.occluded(ray, t_max)
-    }
-
-    /// [`Scene::occluded`] of a ray that leaves triangle `from`.
-    #[inline]
-    pub fn occluded_from(&self, ray: &Ray, t_max: f32, from: TriangleRef) -> bool {
-        self.bvh.occluded_from(ray, t_max, from)
     }
 
     pub fn triangle_count(&self) -> usize {

@@ -27,7 +27,6 @@ use crate::sampling::PixelSampler;
 use crate::scene::{Interaction, Scene};
 use crate::shade::{RayCount, Shading, Surface, direct_lighting, environment, power_heuristic};
 use crate::spectrum::Spectrum;
-use crate::trace::bvh::TriangleRef;
 
 /// The radiance arriving along the camera ray, −d.
 pub fn radiance(
@@ -57,9 +56,6 @@ pub(super) struct Path {
     pub beta: Spectrum,
     /// The next segment's ray.
     pub ray: Ray,
-    /// The triangle the ray leaves (`TriangleRef::NONE` from the camera or
-    /// a curved surface), which it need not test.
-    pub from: TriangleRef,
     /// Where the last vertex was and the density of the BRDF sample that
     /// left it, when emission found now must be weighted against light
     /// sampling there (None: the camera or a delta bounce).
@@ -72,7 +68,6 @@ impl Path {
             l: Spectrum::BLACK,
             beta: Spectrum::WHITE,
             ray,
-            from: TriangleRef::NONE,
             previous: None,
         }
     }
@@ -92,7 +87,7 @@ pub(super) fn arrive(
 ) -> Option<(Interaction, Vec3)> {
     rays.0 += 1;
     let wi = path.ray.d.normalize();
-    let Some(it) = scene.intersect_from(&path.ray, f32::INFINITY, path.from) else {
+    let Some(it) = scene.intersect(&path.ray, f32::INFINITY) else {
         if let Some((j, sky)) = environment(scene, shading) {
             let w = path.previous.map_or(1.0, |(p, pdf)| {
                 power_heuristic(
@@ -147,7 +142,6 @@ pub(super) fn scatter(
         return false;
     }
     path.ray = surface.spawn(next);
-    path.from = it.triangle;
     true
 }
 

@@ -22,13 +22,12 @@ use glam::{Vec2, Vec3};
 use super::path::{self, arrive, scatter, survives_roulette};
 use crate::brdf::lobe::{cosine_hemisphere, cosine_hemisphere_pdf};
 use crate::brdf::{Lambert, Model};
-use crate::geometry::{Frame, Ray, offset_ray_origin};
+use crate::geometry::{Frame, Ray, TriangleRef, offset_ray_origin};
 use crate::light::{AreaLight, Emitter, Light, Source};
 use crate::sampling::PixelSampler;
 use crate::scene::{Interaction, Scene};
 use crate::shade::{RayCount, SHADOW_END, Shading, power_heuristic};
 use crate::spectrum::Spectrum;
-use crate::trace::bvh::TriangleRef;
 
 /// Paths in flight.
 const N: usize = 8;
@@ -431,8 +430,8 @@ fn add_terms(
         let i = todo.trailing_zeros() as usize;
         todo &= todo - 1;
         rays.0 += 1;
-        let shadow = Ray::new(v.origin.get(i), s.wi.get(i));
-        if !scene.occluded_from(&shadow, s.distance[i] * SHADOW_END, v.from[i]) {
+        let shadow = Ray::leaving(v.origin.get(i), s.wi.get(i), v.from[i]);
+        if !scene.occluded(&shadow, s.distance[i] * SHADOW_END) {
             direct[i] += Spectrum::new(term[0][i], term[1][i], term[2][i]);
         }
     }
@@ -493,8 +492,7 @@ fn brdf_sample(
             survives_roulette(scene, path, lane.depth, &mut lane.sampler)
         };
         if goes_on {
-            lane.path.ray = Ray::new(v.origin.get(i), next.get(i));
-            lane.path.from = v.from[i];
+            lane.path.ray = Ray::leaving(v.origin.get(i), next.get(i), v.from[i]);
             lane.depth += 1;
         } else {
             finish(slot, done);

@@ -11,7 +11,7 @@ mod traverse;
 use glam::Vec3;
 
 use crate::geometry::{
-    Bounds3, Disk, Ray, RayPrecomp, Sphere, Triangle, TriangleHit, intersect_triangle,
+    Bounds3, Disk, Ray, RayPrecomp, Sphere, Triangle, TriangleHit, TriangleRef, intersect_triangle,
     intersect_triangle_pair,
 };
 
@@ -31,32 +31,6 @@ pub struct Primitive {
     pub shape: Shape,
     pub geometry: u32,
     pub index: u32,
-}
-
-/// A triangle of the scene, by its shape and its index in it: the one a
-/// ray leaves, which the ray cannot hit again. A ray that leaves a plane
-/// from a point offset to the side it goes to (`offset_ray_origin`) never
-/// comes back to it, so a traversal skips that triangle rather than test
-/// it and reject the hit at t ≈ 0: the same answer, less work.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct TriangleRef {
-    pub geometry: u32,
-    pub index: u32,
-}
-
-impl TriangleRef {
-    /// No triangle (a camera ray, or a ray leaving a curved surface, which
-    /// it may meet again).
-    pub const NONE: Self = Self {
-        geometry: u32::MAX,
-        index: u32::MAX,
-    };
-}
-
-impl Default for TriangleRef {
-    fn default() -> Self {
-        Self::NONE
-    }
 }
 
 impl Primitive {
@@ -105,18 +79,18 @@ impl Primitive {
 
 /// Hands each hit with t < t_max of a leaf's primitives, in order, to
 /// `found`, two triangles at a time where two follow each other
-/// (`intersect_triangle_pair`), without testing the triangle `from` (the
-/// one the ray leaves); after a hit t_max is its t. `found` returns whether
+/// (`intersect_triangle_pair`), without testing the triangle the ray
+/// leaves (`ray.from`); after a hit t_max is its t. `found` returns whether
 /// to go on; returns whether it stopped the search.
 #[inline(always)]
 fn leaf_hits(
     mut prims: &[Primitive],
     ray: &Ray,
     pre: &RayPrecomp,
-    from: TriangleRef,
     mut t_max: f32,
     mut found: impl FnMut(Hit) -> bool,
 ) -> bool {
+    let from = ray.from;
     loop {
         let (hits, rest) = match prims {
             [
@@ -340,13 +314,14 @@ mod tests {
                 hit.is_none_or(|h| h.triangle() != from),
                 "ray {k} hit its own triangle"
             );
-            let skipping = bvh.intersect_from(&ray, t_max, from);
+            let leaving = Ray::leaving(ray.o, ray.d, from);
+            let skipping = bvh.intersect(&leaving, t_max);
             assert_eq!(
                 hit.map(|h| (h.t, h.index)),
                 skipping.map(|h| (h.t, h.index))
             );
             let occluded = bvh.occluded(&ray, t_max);
-            assert_eq!(occluded, bvh.occluded_from(&ray, t_max, from));
+            assert_eq!(occluded, bvh.occluded(&leaving, t_max));
             hits += hit.is_some() as u32;
             blocked += occluded as u32;
         }

@@ -13,7 +13,7 @@
 use std::hint::select_unpredictable;
 use std::mem::MaybeUninit;
 
-use super::{Bvh, Hit, Node, TriangleRef, WIDTH, leaf_hits};
+use super::{Bvh, Hit, Node, WIDTH, leaf_hits};
 use crate::geometry::{Ray, RayPrecomp};
 
 /// Traversal stack entries: each visited node pushes at most WIDTH − 1 more
@@ -184,55 +184,45 @@ impl<T: Copy> Stack<T> {
 }
 
 impl Bvh {
-    /// The closest hit with 0 < t < t_max.
+    /// The closest hit with 0 < t < t_max (not testing the triangle the ray
+    /// leaves, `ray.from`).
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
-        self.intersect_from(ray, t_max, TriangleRef::NONE)
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor has AVX2, checked above.
+            return unsafe { self.intersect_wide(ray, t_max) };
+        }
+        self.intersect_in(ray, t_max, RayBox::hits)
     }
 
-    /// Whether anything lies on the ray with 0 < t < t_max (shadow rays).
+    /// Whether anything lies on the ray with 0 < t < t_max (shadow rays;
+    /// not testing the triangle the ray leaves, `ray.from`).
     #[inline]
     pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
-        self.occluded_from(ray, t_max, TriangleRef::NONE)
-    }
-
-    /// [`Bvh::intersect`] of a ray that leaves triangle `from` (not tested).
-    #[inline]
-    pub fn intersect_from(&self, ray: &Ray, t_max: f32, from: TriangleRef) -> Option<Hit> {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the processor has AVX2, checked above.
-            return unsafe { self.intersect_wide(ray, t_max, from) };
+            return unsafe { self.occluded_wide(ray, t_max) };
         }
-        self.intersect_in(ray, t_max, from, RayBox::hits)
+        self.occluded_in(ray, t_max, RayBox::hits)
     }
 
-    /// [`Bvh::occluded`] of a ray that leaves triangle `from` (not tested).
-    #[inline]
-    pub fn occluded_from(&self, ray: &Ray, t_max: f32, from: TriangleRef) -> bool {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the processor has AVX2, checked above.
-            return unsafe { self.occluded_wide(ray, t_max, from) };
-        }
-        self.occluded_in(ray, t_max, from, RayBox::hits)
-    }
-
-    /// [`Bvh::intersect_from`] compiled for AVX2: the eight boxes of a node
-    /// in one register (the same bits: no fused or approximate instructions).
+    /// [`Bvh::intersect`] compiled for AVX2: the eight boxes of a node in
+    /// one register (the same bits: no fused or approximate instructions).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     #[inline]
-    fn intersect_wide(&self, ray: &Ray, t_max: f32, from: TriangleRef) -> Option<Hit> {
-        self.intersect_in(ray, t_max, from, |rb, n, t| rb.hits_avx2(n, t))
+    fn intersect_wide(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
+        self.intersect_in(ray, t_max, |rb, n, t| rb.hits_avx2(n, t))
     }
 
-    /// [`Bvh::occluded_from`] compiled for AVX2.
+    /// [`Bvh::occluded`] compiled for AVX2.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     #[inline]
-    fn occluded_wide(&self, ray: &Ray, t_max: f32, from: TriangleRef) -> bool {
-        self.occluded_in(ray, t_max, from, |rb, n, t| rb.hits_avx2(n, t))
+    fn occluded_wide(&self, ray: &Ray, t_max: f32) -> bool {
+        self.occluded_in(ray, t_max, |rb, n, t| rb.hits_avx2(n, t))
     }
 
     /// The closest-hit traversal with `hits` as the node test.
@@ -241,7 +231,6 @@ impl Bvh {
         &self,
         ray: &Ray,
         t_max: f32,
-        from: TriangleRef,
         hits: impl Fn(&RayBox, &Node, f32) -> ([f32; WIDTH], u32),
     ) -> Option<Hit> {
         if self.nodes.is_empty() {
@@ -262,7 +251,7 @@ impl Bvh {
             let (index, count) = ((e.target >> 4) as usize, (e.target & 15) as usize);
             if count > 0 {
                 let leaf = &self.primitives[index..index + count];
-                leaf_hits(leaf, ray, &pre, from, t_max, |h| {
+                leaf_hits(leaf, ray, &pre, t_max, |h| {
                     (t_max, closest) = (h.t, Some(h));
                     true
                 });
@@ -301,7 +290,6 @@ impl Bvh {
         &self,
         ray: &Ray,
         t_max: f32,
-        from: TriangleRef,
         hits: impl Fn(&RayBox, &Node, f32) -> ([f32; WIDTH], u32),
     ) -> bool {
         if self.nodes.is_empty() {
@@ -323,7 +311,7 @@ impl Bvh {
                 }
                 let start = node.child[i] as usize;
                 let leaf = &self.primitives[start..start + count];
-                if leaf_hits(leaf, ray, &pre, from, t_max, |_| false) {
+                if leaf_hits(leaf, ray, &pre, t_max, |_| false) {
                     return true;
                 }
             }
@@ -368,13 +356,13 @@ mod tests {
             }
             let ray = Ray::new(rng.vec3(-1.5, 1.5), d);
             let t_max = rng.range(0.1, 4.0);
-            let base = bvh.intersect_in(&ray, t_max, TriangleRef::NONE, RayBox::hits);
+            let base = bvh.intersect_in(&ray, t_max, RayBox::hits);
             let wide = bvh.intersect(&ray, t_max);
             assert_eq!(
                 base.map(|h| (h.t.to_bits(), h.index)),
                 wide.map(|h| (h.t.to_bits(), h.index))
             );
-            let occluded = bvh.occluded_in(&ray, t_max, TriangleRef::NONE, RayBox::hits);
+            let occluded = bvh.occluded_in(&ray, t_max, RayBox::hits);
             assert_eq!(occluded, bvh.occluded(&ray, t_max));
             hits += base.is_some() as u32;
             blocked += occluded as u32;
