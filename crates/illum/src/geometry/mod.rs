@@ -17,7 +17,7 @@ pub use bounds::Bounds3;
 pub use disk::Disk;
 pub use frame::Frame;
 pub use mesh::Mesh;
-pub use offset::{gamma, offset_ray_origin};
+pub use offset::{barycentric_point, gamma, offset_ray_origin};
 pub use ray::{Ray, TriangleRef};
 pub use sphere::Sphere;
 pub use transform::Transform;

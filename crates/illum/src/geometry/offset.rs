@@ -7,6 +7,18 @@ pub const fn gamma(n: i32) -> f32 {
     (n as f32 * e) / (1.0 - n as f32 * e)
 }
 
+/// The point p = b₀ p₀ + b₁ p₁ + b₂ p₂ of the triangle (p₀, p₁, p₂) at
+/// barycentric weights b, and the bound γ₇ (|b₀ p₀| + |b₁ p₁| + |b₂ p₂|) on
+/// the error of each of its components (pbrt 3rd ed. §3.9.4): a hit point
+/// recomputed from the surface rather than o + t·d.
+#[inline(always)]
+pub fn barycentric_point(p: [Vec3; 3], b: [f32; 3]) -> (Vec3, Vec3) {
+    let ([p0, p1, p2], [b0, b1, b2]) = (p, b);
+    let point = b0 * p0 + b1 * p1 + b2 * p2;
+    let error = gamma(7) * ((b0 * p0).abs() + (b1 * p1).abs() + (b2 * p2).abs());
+    (point, error)
+}
+
 /// Moves a ray origin `p` off the surface it lies on, so that the new ray
 /// cannot hit that surface again (no shadow acne) while staying as close as
 /// the arithmetic allows (no light leaking through thin gaps).

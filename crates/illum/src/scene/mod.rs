@@ -18,7 +18,7 @@ use glam::Vec3;
 
 use crate::brdf::Model;
 use crate::error::{Error, Result};
-use crate::geometry::{Disk, Mesh, Ray, Sphere, TriangleRef, gamma};
+use crate::geometry::{Disk, Mesh, Ray, Sphere, TriangleRef, barycentric_point, gamma};
 use crate::light::{AmbientLight, AreaLight, Emitter, Source};
 use crate::raster::{Interpolation, ShadingMode};
 use crate::sampling::SamplerKind;
@@ -384,10 +384,7 @@ impl Scene {
         let (p, p_error, ng, ns, triangle) = match &obj.geometry {
             Geometry::Mesh(m) => {
                 let i = hit.index as usize;
-                let [p0, p1, p2] = m.triangle(i);
-                let [b0, b1, b2] = hit.b;
-                let p = b0 * p0 + b1 * p1 + b2 * p2;
-                let p_error = gamma(7) * ((b0 * p0).abs() + (b1 * p1).abs() + (b2 * p2).abs());
+                let (p, p_error) = barycentric_point(m.triangle(i), hit.b);
                 let ng = self.face_normals[self.first_face[hit.geometry as usize] as usize + i];
                 let ns = m.shading_normal(i, hit.b, ng);
                 let ns = if ns.dot(ng) < 0.0 { -ns } else { ns };

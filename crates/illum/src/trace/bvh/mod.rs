@@ -272,7 +272,7 @@ mod tests {
 
     #[test]
     fn a_ray_leaving_a_triangle_never_hits_it_so_skipping_it_changes_nothing() {
-        use crate::geometry::{gamma, offset_ray_origin};
+        use crate::geometry::{barycentric_point, offset_ray_origin};
         let mut rng = Rng::new(9);
         let prims = soup(&mut rng, 3000);
         let bvh = Bvh::build(prims.clone());
@@ -292,9 +292,7 @@ mod tests {
             } else {
                 (u, v)
             };
-            let b = [1.0 - u - v, u, v];
-            let p = b[0] * p0 + b[1] * p1 + b[2] * p2;
-            let p_error = gamma(7) * ((b[0] * p0).abs() + (b[1] * p1).abs() + (b[2] * p2).abs());
+            let (p, p_error) = barycentric_point([p0, p1, p2], [1.0 - u - v, u, v]);
             let mut n = (p1 - p0).cross(p2 - p0).normalize();
             if rng.f32() < 0.5 {
                 n = -n;
