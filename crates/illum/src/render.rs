@@ -181,6 +181,7 @@ pub fn render_progressive(
     // Passes of at most 16 samples per pixel: a stop waits at most for the
     // tiles in progress.
     let pass = spp.div_ceil(16).clamp(1, 16);
+    let strata = Strata::new(spp);
     let passes = spp.div_ceil(pass) as usize;
     let jobs = passes * tiles.len();
     let next = AtomicUsize::new(0);
@@ -201,7 +202,8 @@ pub fn render_progressive(
                 state = turn.wait(state).expect("a tile's lock");
             }
             let s0 = k as u32 * pass;
-            let (r, n) = render_tile(scene, x0, y0, s0..(s0 + pass).min(spp), &mut state.film);
+            let samples = s0..(s0 + pass).min(spp);
+            let (r, n) = render_tile(scene, strata, x0, y0, samples, &mut state.film);
             state.rays += r;
             state.passes += 1;
             drop(state);
@@ -260,10 +262,11 @@ fn radiance(
 }
 
 /// Renders samples `samples` of the pixels of one tile (each pixel from the
-/// samples it has already taken on); returns the rays traced and the
-/// samples taken.
+/// samples it has already taken on; `strata`: the pixels' stratification of
+/// the scene's spp); returns the rays traced and the samples taken.
 fn render_tile(
     scene: &Scene,
+    strata: Strata,
     x0: u32,
     y0: u32,
     samples: std::ops::Range<u32>,
@@ -271,9 +274,9 @@ fn render_tile(
 ) -> (u64, u64) {
     let path = scene.settings.renderer == RendererKind::Path;
     if path && !scene.settings.spectral && path_lanes::help(scene) {
-        return render_tile_in_lanes(scene, x0, y0, samples, tile);
+        return render_tile_in_lanes(scene, strata, x0, y0, samples, tile);
     }
-    render_tile_one_by_one(scene, x0, y0, samples, tile)
+    render_tile_one_by_one(scene, strata, x0, y0, samples, tile)
 }
 
 /// The pixels of a tile, each with the samples of `samples` it still has to
@@ -309,6 +312,7 @@ fn camera_sample(
 /// [`render_tile`] one camera sample after the other.
 fn render_tile_one_by_one(
     scene: &Scene,
+    strata: Strata,
     x0: u32,
     y0: u32,
     samples: std::ops::Range<u32>,
@@ -319,7 +323,6 @@ fn render_tile_one_by_one(
     let mut spectral = SpectralScene::default();
     let mut taken = 0;
     let pixels: Vec<_> = tile_pixels(tile, samples).collect();
-    let strata = Strata::new(scene.settings.spp);
     for (tx, ty, samples) in pixels {
         taken += samples.len() as u64;
         for s in samples {
@@ -343,6 +346,7 @@ fn render_tile_one_by_one(
 /// drawn and added to the film in the same order, so the same bits.
 fn render_tile_in_lanes(
     scene: &Scene,
+    strata: Strata,
     x0: u32,
     y0: u32,
     samples: std::ops::Range<u32>,
@@ -354,7 +358,6 @@ fn render_tile_in_lanes(
     for (tx, ty, samples) in tile_pixels(tile, samples) {
         jobs.extend(samples.map(|s| (tx, ty, s)));
     }
-    let strata = Strata::new(scene.settings.spp);
     let start = |job: usize| {
         let (tx, ty, s) = jobs[job];
         camera_sample(scene, strata, x0 + tx, y0 + ty, s)
@@ -436,8 +439,9 @@ mod tests {
             let (mut lanes, mut one) = (Film::new(24, 16), Film::new(24, 16));
             // Two passes, the second over a tile that has samples already.
             for samples in [0..1, 0..3] {
-                let a = render_tile_in_lanes(&scene, 8, 16, samples.clone(), &mut lanes);
-                let b = render_tile_one_by_one(&scene, 8, 16, samples, &mut one);
+                let strata = Strata::new(scene.settings.spp);
+                let a = render_tile_in_lanes(&scene, strata, 8, 16, samples.clone(), &mut lanes);
+                let b = render_tile_one_by_one(&scene, strata, 8, 16, samples, &mut one);
                 assert_eq!(a, b, "rays and samples");
             }
             let bits = |f: &Film| {

@@ -73,8 +73,8 @@ pub fn permute(i: u32, len: u32, p: u32) -> u32 {
 
 /// The N = m·n samples of a pixel (or of one light at one point) and the
 /// m × n grid they are stratified in: m the largest divisor of N not above
-/// √N. Made once per render (or per light sample) rather than once per
-/// sample: finding m takes a square root and divisions.
+/// √N. Made once per render (or per light sample of n points) rather than
+/// once per sample: finding m takes a square root and divisions.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Strata {
     count: u32,
