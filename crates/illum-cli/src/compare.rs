@@ -35,7 +35,7 @@ pub struct Args {
     /// cook-torrance, mirror.
     #[arg(long, value_delimiter = ',', value_name = "LIST")]
     model: Vec<String>,
-    /// Renderers, comma-separated: direct, raster.
+    /// Renderers, comma-separated: direct, path, raster.
     #[arg(long, value_delimiter = ',', value_name = "LIST")]
     renderer: Vec<String>,
     /// The rasterizer's interpolation, comma-separated: perspective, screen
