@@ -1,5 +1,9 @@
 //! Parsers for command-line values shared by the subcommands.
 
+use std::str::FromStr;
+
+use strum::VariantNames;
+
 /// `AxB` (or `AXB`): two whole numbers, e.g. an image size 640x480.
 pub fn parse_pair(s: &str) -> Result<(u32, u32), String> {
     let (a, b) = s
@@ -18,7 +22,7 @@ pub fn parse_pair(s: &str) -> Result<(u32, u32), String> {
 pub fn parse_names<T>(
     flag: &str,
     given: &[String],
-    from_name: fn(&str) -> Option<T>,
+    from_name: impl Fn(&str) -> Option<T> + Copy,
     names: &[&str],
 ) -> Result<Vec<Option<T>>, String> {
     if given.is_empty() {
@@ -34,11 +38,24 @@ pub fn parse_names<T>(
 pub fn parse_name<T>(
     flag: &str,
     given: &str,
-    from_name: fn(&str) -> Option<T>,
+    from_name: impl Fn(&str) -> Option<T>,
     names: &[&str],
 ) -> Result<T, String> {
     from_name(given)
         .ok_or_else(|| format!("--{flag} {given}: expected one of: {}", names.join(", ")))
+}
+
+/// [`parse_name`] for one of the library's named choices.
+pub fn parse_choice<T: FromStr + VariantNames>(flag: &str, given: &str) -> Result<T, String> {
+    parse_name(flag, given, |s| s.parse().ok(), T::VARIANTS)
+}
+
+/// [`parse_names`] for the library's named choices.
+pub fn parse_choices<T: FromStr + VariantNames>(
+    flag: &str,
+    given: &[String],
+) -> Result<Vec<Option<T>>, String> {
+    parse_names(flag, given, |s| s.parse().ok(), T::VARIANTS)
 }
 
 /// `x,y,z`: three finite numbers.

@@ -13,9 +13,10 @@ use anyhow::{Context, Result};
 use rayon::prelude::*;
 
 use crate::BadInput;
+use crate::args::parse_choice;
+use illum::accel::{Bvh, Primitive, Shape};
 use illum::geometry::{Bounds3, Mesh, Ray, Vec3};
 use illum::raster::{PixelFormat, Rgba8};
-use illum::trace::bvh::{Bvh, Primitive, Shape};
 
 #[derive(clap::Subcommand)]
 pub enum Command {
@@ -115,18 +116,13 @@ pub fn run(cmd: Command) -> Result<()> {
 }
 
 fn bench_raster(args: RasterArgs) -> Result<()> {
-    use illum::raster::{RasterSettings, Rasterizer, ShadingMode};
+    use illum::raster::Rasterizer;
+    use illum::scene::{RasterSettings, ShadingMode};
     let mut scene = illum::scene::load(&args.scene)?;
     if let Some((w, h)) = args.res {
         scene.camera = scene.camera.with_resolution(w, h)?;
     }
-    let shading = ShadingMode::from_name(&args.shading).ok_or_else(|| {
-        BadInput(format!(
-            "--shading {}: expected one of: {}",
-            args.shading,
-            ShadingMode::NAMES.join(", ")
-        ))
-    })?;
+    let shading: ShadingMode = parse_choice("shading", &args.shading).map_err(BadInput)?;
     let [rings, segments] = match args.tessellation {
         Some((r, s)) if r >= 2 && s >= 3 && r <= 1 << 14 && s <= 1 << 14 => [r, s],
         Some((r, s)) => {
@@ -135,7 +131,7 @@ fn bench_raster(args: RasterArgs) -> Result<()> {
             ))
             .into());
         }
-        None => scene.settings.tessellation,
+        None => scene.settings.raster.tessellation,
     };
     if args.frames == 0 {
         return Err(BadInput("--frames must be at least 1".into()).into());
@@ -145,8 +141,8 @@ fn bench_raster(args: RasterArgs) -> Result<()> {
     let settings = RasterSettings {
         shading,
         clamp_vertex_colours: true,
-        shadow_map_size: 0,
-        ..RasterSettings::of(&scene.settings)
+        shadows: false,
+        ..scene.settings.raster
     };
     let mut r = Rasterizer::new(&scene, settings, rings, segments);
     let (w, h) = (scene.camera.width, scene.camera.height);
@@ -166,9 +162,9 @@ fn bench_raster(args: RasterArgs) -> Result<()> {
     let triangles = r.mesh.triangles.len();
     let covered = fb
         .iter()
-        .filter(|p| p[..3] != Rgba8.pixel(scene.settings.background)[..3])
+        .filter(|p| p[..3] != Rgba8.pixel(scene.settings.raster.background)[..3])
         .count();
-    println!("renderer: illum raster ({})", shading.name());
+    println!("renderer: illum raster ({})", <&str>::from(shading));
     println!("threads: {}", pool.current_num_threads());
     println!("triangles: {triangles}");
     println!("pixels: {}", w * h);

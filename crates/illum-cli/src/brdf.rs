@@ -440,7 +440,7 @@ fn sphere(a: SphereArgs) -> Result<()> {
             ambient,
             objects,
         );
-        let (tile, _) = illum::render::render(&scene, &|_, _| {});
+        let (tile, _) = illum::render::render(&scene, &|_, _| {})?;
         film.merge_tile(i as u32 * a.size, 0, &tile);
     }
     illum::film::write(

@@ -16,10 +16,9 @@ use std::path::{Path, PathBuf};
 use anyhow::Result;
 
 use crate::BadInput;
-use crate::args::parse_names;
+use crate::args::{parse_choices, parse_names};
 use crate::plot::{base64, save_at, svg_open};
 use illum::brdf::Brdf;
-use illum::raster::{Interpolation, ShadingMode};
 use illum::scene::{self, RendererKind, Scene};
 use illum::spectrum::Rgb;
 
@@ -93,7 +92,7 @@ pub fn run(args: Args) -> Result<()> {
     let scale = args.exposure.exp2();
     let mut panels = Vec::new();
     for v in &variants {
-        let (film, stats) = illum::render::render(&v.scene, &|_, _| {});
+        let (film, stats) = illum::render::render(&v.scene, &|_, _| {})?;
         let mut img = image::RgbImage::new(w, h);
         for (i, p) in film.pixels().iter().enumerate() {
             let px = [p.r, p.g, p.b].map(|c| illum::film::encode_8bit(c, scale, None));
@@ -134,27 +133,9 @@ fn figure(w: u32, h: u32, panels: &[(String, Vec<u8>)]) -> String {
 }
 
 fn variants(base: &Scene, args: &Args) -> Result<Vec<Variant>> {
-    let renderers = parse_names(
-        "renderer",
-        &args.renderer,
-        RendererKind::from_name,
-        RendererKind::NAMES,
-    )
-    .map_err(BadInput)?;
-    let shadings = parse_names(
-        "shading",
-        &args.shading,
-        ShadingMode::from_name,
-        ShadingMode::NAMES,
-    )
-    .map_err(BadInput)?;
-    let interpolations = parse_names(
-        "interpolation",
-        &args.interpolation,
-        Interpolation::from_name,
-        Interpolation::NAMES,
-    )
-    .map_err(BadInput)?;
+    let renderers = parse_choices("renderer", &args.renderer).map_err(BadInput)?;
+    let shadings = parse_choices("shading", &args.shading).map_err(BadInput)?;
+    let interpolations = parse_choices("interpolation", &args.interpolation).map_err(BadInput)?;
     let shadows = parse_names(
         "shadows",
         &args.shadows,
@@ -191,25 +172,22 @@ fn variants(base: &Scene, args: &Args) -> Result<Vec<Variant>> {
     let mut out = vec![(base.clone(), Vec::new())];
     out = expand(out, &renderers, |scene, r| {
         scene.settings.renderer = r;
-        Ok(RendererKind::NAMES[r as usize].to_string())
+        Ok(<&str>::from(r).to_string())
     })?;
     out = expand(out, &shadings, |scene, s| {
-        scene.settings.shading = s;
-        Ok(format!("{} shading", s.name()))
+        scene.settings.raster.shading = s;
+        Ok(format!("{} shading", <&str>::from(s)))
     })?;
     out = expand(out, &interpolations, |scene, i| {
-        scene.settings.interpolation = i;
-        Ok(format!(
-            "{} interpolation",
-            Interpolation::NAMES[i as usize]
-        ))
+        scene.settings.raster.interpolation = i;
+        Ok(format!("{} interpolation", <&str>::from(i)))
     })?;
     out = expand(out, &shadows, |scene, on| {
-        scene.settings.shadows = on;
+        scene.settings.raster.shadows = on;
         Ok(if on { "shadow maps" } else { "no shadows" }.to_string())
     })?;
     out = expand(out, &depths, |scene, d| {
-        scene.settings.max_depth = d;
+        scene.settings.trace.max_depth = d;
         Ok(format!("max_depth {d}"))
     })?;
     out = expand(out, &models, |scene, m| {

@@ -7,8 +7,8 @@ use std::path::PathBuf;
 use anyhow::Result;
 
 use crate::BadInput;
+use illum::film::Part;
 use illum::film::{self, Film, Image, OutputOptions, PART_PREFIX};
-use illum::render::Part;
 use illum::spectrum::Rgb;
 
 #[derive(clap::Args)]

@@ -7,11 +7,9 @@ use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::BadInput;
-use crate::args::parse_name;
-use illum::film::{self, OutputOptions};
-use illum::raster::{Interpolation, ShadingMode};
-use illum::render::{Part, Progressive, Stop};
-use illum::sampling::SamplerKind;
+use crate::args::parse_choice;
+use illum::film::{self, OutputOptions, Part};
+use illum::render::{Progressive, Stop};
 use illum::scene::{self, MAX_SPP, RendererKind, Scene};
 use std::time::Duration;
 
@@ -135,34 +133,16 @@ fn apply_overrides(scene: &mut Scene, args: &Args) -> Result<()> {
         scene.settings.spectral = true;
     }
     if let Some(r) = &args.renderer {
-        scene.settings.renderer =
-            parse_name("renderer", r, RendererKind::from_name, RendererKind::NAMES)
-                .map_err(BadInput)?;
+        scene.settings.renderer = parse_choice("renderer", r).map_err(BadInput)?;
     }
     if let Some(s) = &args.sampler {
-        scene.settings.sampler =
-            parse_name("sampler", s, SamplerKind::from_name, SamplerKind::NAMES)
-                .map_err(BadInput)?;
+        scene.settings.sampler = parse_choice("sampler", s).map_err(BadInput)?;
     }
     if let Some(s) = &args.shading {
-        scene.settings.shading =
-            parse_name("shading", s, ShadingMode::from_name, ShadingMode::NAMES)
-                .map_err(BadInput)?;
+        scene.settings.raster.shading = parse_choice("shading", s).map_err(BadInput)?;
     }
     if let Some(i) = &args.interpolation {
-        scene.settings.interpolation = parse_name(
-            "interpolation",
-            i,
-            Interpolation::from_name,
-            Interpolation::NAMES,
-        )
-        .map_err(BadInput)?;
-    }
-    if scene.settings.spectral && scene.settings.renderer == RendererKind::Raster {
-        return Err(BadInput(
-            "spectral rendering is not available with the raster renderer".into(),
-        )
-        .into());
+        scene.settings.raster.interpolation = parse_choice("interpolation", i).map_err(BadInput)?;
     }
     Ok(())
 }
@@ -220,17 +200,12 @@ fn render(args: &Args) -> Result<()> {
         .expect("valid template")
         .progress_chars("=> "),
     );
-    if args.tile.is_some() {
-        if scene.settings.renderer == RendererKind::Raster {
-            return Err(BadInput("--tile: the rasterizer renders whole images".into()).into());
-        }
-        if film::extension(&out).as_deref() != Some("exr") {
-            return Err(BadInput(format!(
-                "{}: with --tile the output must be an .exr (for illum merge)",
-                out.display()
-            ))
-            .into());
-        }
+    if args.tile.is_some() && film::extension(&out).as_deref() != Some("exr") {
+        return Err(BadInput(format!(
+            "{}: with --tile the output must be an .exr (for illum merge)",
+            out.display()
+        ))
+        .into());
     }
     let part = args.tile.unwrap_or(Part::WHOLE);
     let stop = Stop {
@@ -278,7 +253,7 @@ fn render(args: &Args) -> Result<()> {
     let (film, stats) = illum::render::render_progressive(&scene, &options, &|done, total| {
         bar.set_length(total);
         bar.set_position(done);
-    });
+    })?;
     if let Some(path) = &args.checkpoint {
         film::write_checkpoint(&film, path, &identity).map_err(BadInput)?;
     }
@@ -300,7 +275,10 @@ fn render(args: &Args) -> Result<()> {
         .as_ref()
         .map_or("built-in default scene".into(), |p| p.display().to_string());
     let speed = match scene.settings.renderer {
-        RendererKind::Raster => format!("raster, {} shading", scene.settings.shading.name()),
+        RendererKind::Raster => format!(
+            "raster, {} shading",
+            <&str>::from(scene.settings.raster.shading)
+        ),
         RendererKind::Direct | RendererKind::Path => {
             format!("{:.2} Mrays/s", stats.rays_per_second() / 1e6)
         }

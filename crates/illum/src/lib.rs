@@ -19,6 +19,7 @@
 //! - randomness is a pure function of (pixel, sample, dimension, seed)
 //!   ([`sampling`]), so images are bit-identical for any thread count.
 
+pub mod accel;
 pub mod brdf;
 pub mod distribution;
 pub mod error;

@@ -157,7 +157,18 @@ fn fraction(v: u32) -> f32 {
 }
 
 /// Where the numbers after the pixel position come from.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    Default,
+    PartialEq,
+    Eq,
+    strum::EnumString,
+    strum::VariantNames,
+    strum::IntoStaticStr,
+)]
+#[strum(serialize_all = "kebab-case")]
 pub enum SamplerKind {
     /// Independent uniform numbers, hashed from (pixel, sample, dimension, seed).
     #[default]
@@ -167,18 +178,6 @@ pub enum SamplerKind {
     /// padded Sobol sampler): stratified in every pair for a power-of-two
     /// sample count.
     Sobol,
-}
-
-impl SamplerKind {
-    pub const NAMES: &[&str] = &["independent", "sobol"];
-
-    pub fn from_name(name: &str) -> Option<Self> {
-        match name {
-            "independent" => Some(Self::Independent),
-            "sobol" => Some(Self::Sobol),
-            _ => None,
-        }
-    }
 }
 
 /// The random numbers of one camera sample: sample `sample` of `count` in

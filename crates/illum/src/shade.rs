@@ -14,7 +14,6 @@ use glam::{Vec2, Vec3};
 use crate::brdf::{Brdf, Model};
 use crate::geometry::{Frame, Ray, offset_ray_origin};
 use crate::light::{AmbientLight, EnvironmentLight, Light, LightSample, Reached, Source};
-use crate::raster::ShadowMap;
 use crate::sampling::PixelSampler;
 use crate::scene::{Interaction, Material, Scene};
 use crate::spectrum::Spectrum;
@@ -27,20 +26,58 @@ pub struct Shading<'a> {
     pub materials: &'a [Material],
     pub lights: &'a [Source],
     pub ambient: &'a AmbientLight,
-    pub occlusion: Occlusion<'a>,
 }
 
-/// How the visibility term V is found.
+/// How the visibility term V of a light sample is found.
+pub trait Visibility {
+    /// Whether V is found by tracing rays through the scene; then BRDF
+    /// samples are traced too, for multiple importance sampling, else
+    /// lights are sampled only.
+    const TRACED: bool;
+
+    /// V ∈ {0, 1} for the sample `ls` of light `light` (an index into
+    /// [`Shading::lights`]) seen from `surface`.
+    fn visible(
+        &self,
+        scene: &Scene,
+        surface: &Surface,
+        light: usize,
+        ls: &LightSample,
+        rays: &mut RayCount,
+    ) -> bool;
+}
+
+/// V by shadow rays through the scene's BVH.
 #[derive(Clone, Copy, Debug)]
-pub enum Occlusion<'a> {
-    /// By shadow rays through the scene's BVH (and BRDF samples traced for MIS).
-    Traced,
-    /// Not at all: V = 1 (the rasterizer without shadow maps; lights are
-    /// then sampled only, without MIS).
-    Ignored,
-    /// By each light's shadow map, where it has one (the rasterizer with
-    /// `shadows = true`); V = 1 for the others.
-    Mapped(&'a [Option<ShadowMap>]),
+pub struct Traced;
+
+impl Visibility for Traced {
+    const TRACED: bool = true;
+
+    #[inline(always)]
+    fn visible(
+        &self,
+        scene: &Scene,
+        surface: &Surface,
+        _: usize,
+        ls: &LightSample,
+        rays: &mut RayCount,
+    ) -> bool {
+        visible(scene, surface, ls.wi, ls.distance, rays)
+    }
+}
+
+/// V = 1: no shadows (the rasterizer without shadow maps).
+#[derive(Clone, Copy, Debug)]
+pub struct Unshadowed;
+
+impl Visibility for Unshadowed {
+    const TRACED: bool = false;
+
+    #[inline(always)]
+    fn visible(&self, _: &Scene, _: &Surface, _: usize, _: &LightSample, _: &mut RayCount) -> bool {
+        true
+    }
 }
 
 impl<'a> Shading<'a> {
@@ -50,9 +87,13 @@ impl<'a> Shading<'a> {
             materials: &scene.materials,
             lights: &scene.lights,
             ambient: &scene.ambient,
-            occlusion: Occlusion::Traced,
         }
     }
+}
+
+/// [`Visibility::TRACED`] of `visibility`.
+fn traced<V: Visibility>(_: &V) -> bool {
+    V::TRACED
 }
 
 /// Shadow rays stop this fraction short of the light, so that a light on a
@@ -94,6 +135,7 @@ pub fn visible(
 pub fn local_illumination(
     scene: &Scene,
     shading: &Shading,
+    visibility: &impl Visibility,
     it: &Interaction,
     wo: Vec3,
     sampler: &mut PixelSampler,
@@ -103,13 +145,13 @@ pub fn local_illumination(
         return Spectrum::BLACK; // a one-sided surface seen from behind
     }
     let surface = Surface::new(shading, it, wo);
-    let traced = matches!(shading.occlusion, Occlusion::Traced);
-    let mis = traced && scene.settings.mis && !surface.model.is_delta();
+    let mis = traced(visibility) && scene.settings.mis && !surface.model.is_delta();
     let ambient = shading
         .ambient
         .reflected(surface.model.ambient_reflectance());
     let n = scene.settings.light_samples;
-    let (direct, any_area) = direct_lighting(scene, shading, &surface, n, mis, sampler, rays);
+    let (direct, any_area) =
+        direct_lighting(scene, shading, visibility, &surface, n, mis, sampler, rays);
     let mut l = ambient + direct;
     if mis && any_area {
         l += brdf_sampled_emission(scene, shading, &surface, sampler, rays);
@@ -121,9 +163,11 @@ pub fn local_illumination(
 /// over the area and environment lights, `n` stratified samples of
 /// f_r · L cos θ · V / p, weighted by the power heuristic against BRDF
 /// sampling if `mis`; and whether there was any light with extent.
+#[allow(clippy::too_many_arguments)]
 pub fn direct_lighting(
     scene: &Scene,
     shading: &Shading,
+    visibility: &impl Visibility,
     surface: &Surface,
     n: u32,
     mis: bool,
@@ -133,23 +177,20 @@ pub fn direct_lighting(
     let it = surface.it;
     let mut l = Spectrum::BLACK;
     let mut any_area = false;
-    // V for the sample `ls` of light i.
-    let visibility = |i: usize, ls: &LightSample, rays: &mut RayCount| match shading.occlusion {
-        Occlusion::Traced => visible(scene, surface, ls.wi, ls.distance, rays),
-        Occlusion::Ignored => true,
-        Occlusion::Mapped(maps) => maps[i].as_ref().is_none_or(|m| m.visible(it.p, surface.ng)),
+    let visible = |i: usize, ls: &LightSample, rays: &mut RayCount| {
+        visibility.visible(scene, surface, i, ls, rays)
     };
     for (i, light) in shading.lights.iter().enumerate() {
         if light.is_delta() {
             // One direction, no random numbers needed.
             if let Some(ls) = light.sample_li(it.p, Vec2::ZERO) {
-                l += light_term(surface, &ls, 1, false, || visibility(i, &ls, rays));
+                l += light_term(surface, &ls, 1, false, || visible(i, &ls, rays));
             }
         } else {
             any_area = true;
             for u in sampler.stratified_2d(n) {
                 if let Some(ls) = light.sample_li(it.p, u) {
-                    l += light_term(surface, &ls, n, mis, || visibility(i, &ls, rays));
+                    l += light_term(surface, &ls, n, mis, || visible(i, &ls, rays));
                 }
             }
         }

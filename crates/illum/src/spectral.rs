@@ -21,7 +21,7 @@ use crate::light::{
     AmbientLight, AreaLight, DirectionalLight, EnvironmentLight, PointLight, Source, SpotLight,
 };
 use crate::scene::{Material, Scene};
-use crate::shade::{Occlusion, Shading};
+use crate::shade::Shading;
 use crate::spectrum::{Illuminant, Reflectance, Rgb, SampledWavelengths, Spectrum};
 
 fn at3(w: &SampledWavelengths, f: impl Fn(f64) -> f64) -> Spectrum {
@@ -182,7 +182,6 @@ impl SpectralScene {
             materials: &self.materials,
             lights: &self.lights,
             ambient: &self.ambient,
-            occlusion: Occlusion::Traced,
         }
     }
 }

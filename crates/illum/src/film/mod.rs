@@ -5,10 +5,12 @@
 //! counted instead, so no image ever holds a NaN or infinite pixel.
 
 mod checkpoint;
+mod part;
 mod read;
 mod write;
 
 pub use checkpoint::{read_checkpoint, write_checkpoint};
+pub use part::{Part, TILE};
 
 pub use read::{Image, decode_exr, decode_image, decode_pfm, extension, read_image};
 pub use write::{OutputOptions, PART_PREFIX, encode_8bit, write, write_part};

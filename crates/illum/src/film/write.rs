@@ -10,8 +10,8 @@
 use std::io::Write;
 use std::path::Path;
 
-use super::Film;
 use super::read::extension;
+use super::{Film, Part};
 use crate::error::{Error, Result};
 use crate::sampling::hash_to_unit;
 use crate::spectrum::{Rgb, srgb};
@@ -118,9 +118,9 @@ fn write_exr_named(
         .map_err(|e| e.to_string())
 }
 
-/// Writes part `part` of a film (see [`crate::render::Part`]) as an EXR
+/// Writes part `part` of a film (see [`Part`]) as an EXR
 /// whose layer name records the part ("illum part I/N"), for `merge`.
-pub fn write_part(film: &Film, path: &Path, part: crate::render::Part) -> Result<()> {
+pub fn write_part(film: &Film, path: &Path, part: Part) -> Result<()> {
     let err = image_error(path);
     if extension(path).as_deref() != Some("exr") {
         return Err(err("a part of an image is written as .exr".into()));

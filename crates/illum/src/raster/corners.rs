@@ -10,9 +10,9 @@
 //! triangle cut by clipping, the scene triangle's values blended with the
 //! corner's weights.
 
-use super::Interpolation;
 use super::setup::{IDENTITY, SUBPIXEL, SWAPPED, ScreenTriangle};
 use super::tile::{NONE, TriangleId};
+use crate::scene::Interpolation;
 use glam::Vec3;
 
 use crate::lanes::{F8, Lane};

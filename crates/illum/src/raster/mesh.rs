@@ -45,7 +45,7 @@ impl RasterMesh {
     /// vertices' worth of tessellation, disks with `segments` triangles;
     /// meshes without normals smoothed within the scene's crease angle.
     pub fn of_scene(scene: &Scene, rings: u32, segments: u32) -> Self {
-        let cos_crease = scene.settings.crease_angle.to_radians().cos();
+        let cos_crease = scene.settings.raster.crease_angle.to_radians().cos();
         let mut out = Self::default();
         for obj in &scene.objects {
             let mesh = match &obj.geometry {

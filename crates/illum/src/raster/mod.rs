@@ -32,9 +32,7 @@ mod shadow;
 mod tile;
 
 pub use pixel::{PixelFormat, Rgba8};
-pub use shadow::ShadowMap;
-
-use std::time::Instant;
+pub use shadow::{ShadowMap, ShadowMaps};
 
 use glam::{Vec2, Vec3};
 use rayon::prelude::*;
@@ -48,94 +46,14 @@ use tile::{Paint, TriangleId};
 use crate::film::Film;
 use crate::geometry::TriangleRef;
 use crate::lanes::{F8, Lane, WIDTH};
-use crate::render::RenderStats;
 use crate::sampling::{PixelSampler, Strata, multi_jitter};
-use crate::scene::{Interaction, Scene};
-use crate::shade::{Occlusion, RayCount, Shading, local_illumination};
+use crate::scene::{Interaction, RasterSettings, Scene, ShadingMode};
+use crate::shade::{RayCount, Shading, Unshadowed, local_illumination};
 use crate::spectrum::Rgb;
 
-/// How a polygon is shaded.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ShadingMode {
-    Flat,
-    Gouraud,
-    Phong,
-}
-
-impl ShadingMode {
-    pub const NAMES: &[&str] = &["flat", "gouraud", "phong"];
-
-    pub fn from_name(name: &str) -> Option<Self> {
-        match name {
-            "flat" => Some(Self::Flat),
-            "gouraud" => Some(Self::Gouraud),
-            "phong" => Some(Self::Phong),
-            _ => None,
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        Self::NAMES[self as usize]
-    }
-}
-
-/// How attributes are interpolated across a triangle.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Interpolation {
-    /// Perspective-correct: linear in world space.
-    Perspective,
-    /// Linear in screen space (affine), the classic artifact.
-    Screen,
-}
-
-impl Interpolation {
-    pub const NAMES: &[&str] = &["perspective", "screen"];
-
-    pub fn from_name(name: &str) -> Option<Self> {
-        match name {
-            "perspective" => Some(Self::Perspective),
-            "screen" => Some(Self::Screen),
-            _ => None,
-        }
-    }
-}
-
-/// What the rasterizer does besides the scene.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct RasterSettings {
-    pub shading: ShadingMode,
-    pub interpolation: Interpolation,
-    /// Skip triangles facing away from the camera.
-    pub cull_backfaces: bool,
-    /// Samples per pixel (supersampling), at fixed positions in every pixel.
-    pub spp: u32,
-    /// Radiance where no surface is seen.
-    pub background: Rgb,
-    /// Clamp Gouraud's vertex colours to [0, 1] before interpolation (as an
-    /// 8-bit vertex colour would be; the llvmpipe peer's shader does it).
-    pub clamp_vertex_colours: bool,
-    /// Shadows of point, spot and directional lights by shadow maps of
-    /// this many texels a side; 0: no shadows.
-    pub shadow_map_size: u32,
-}
-
-impl RasterSettings {
-    /// The rasterizer's part of a scene's `[render]` settings.
-    pub fn of(s: &crate::scene::RenderSettings) -> Self {
-        Self {
-            shading: s.shading,
-            interpolation: s.interpolation,
-            cull_backfaces: s.cull_backfaces,
-            spp: s.spp,
-            background: s.background,
-            clamp_vertex_colours: false,
-            shadow_map_size: if s.shadows { s.shadow_map_size } else { 0 },
-        }
-    }
-}
-
-/// Tile side in pixels.
-pub const TILE: u32 = 64;
+/// Side in pixels of the square bins the screen is cut into: each bin is
+/// drawn by one thread, with the triangles sorted into it.
+pub const BIN: u32 = 64;
 
 /// A scene prepared for drawing frames: its triangles, and per frame the
 /// buffers of each stage.
@@ -211,7 +129,7 @@ impl<'a> Rasterizer<'a> {
     /// Draws `mesh` instead of the scene's objects (with its materials,
     /// lights and camera).
     pub fn with_mesh(scene: &'a Scene, settings: RasterSettings, mesh: RasterMesh) -> Self {
-        let spp = settings.spp.max(1);
+        let spp = scene.settings.spp.max(1);
         let strata = Strata::new(spp);
         let samples = (0..spp)
             .map(|s| {
@@ -238,7 +156,7 @@ impl<'a> Rasterizer<'a> {
                     mesh.polygons[mesh.triangle_polygon[t] as usize].material;
             }
         }
-        let maps = if settings.shadow_map_size > 0 {
+        let maps = if settings.shadows {
             let centre = b.centroid();
             let radius = 0.5 * b.extent().length();
             scene
@@ -262,10 +180,7 @@ impl<'a> Rasterizer<'a> {
         Self {
             scene,
             packets,
-            shading: Shading {
-                occlusion: Occlusion::Ignored,
-                ..Shading::of(scene)
-            },
+            shading: Shading::of(scene),
             maps,
             mesh,
             settings,
@@ -296,22 +211,29 @@ impl<'a> Rasterizer<'a> {
         // The same light sample points for every shaded point: area lights
         // act as fixed stratified point lights, without noise.
         let mut sampler = PixelSampler::new(self.scene.settings.seed, 0, 0, 1);
-        let shading = if self.maps.is_empty() {
-            self.shading
+        let rays = &mut RayCount::default();
+        let mut l = if self.maps.is_empty() {
+            local_illumination(
+                self.scene,
+                &self.shading,
+                &Unshadowed,
+                &it,
+                wo,
+                &mut sampler,
+                rays,
+            )
         } else {
-            Shading {
-                occlusion: Occlusion::Mapped(&self.maps),
-                ..self.shading
-            }
+            let maps = ShadowMaps(&self.maps);
+            local_illumination(
+                self.scene,
+                &self.shading,
+                &maps,
+                &it,
+                wo,
+                &mut sampler,
+                rays,
+            )
         };
-        let mut l = local_illumination(
-            self.scene,
-            &shading,
-            &it,
-            wo,
-            &mut sampler,
-            &mut RayCount::default(),
-        );
         if n.dot(wo) > 0.0 {
             l += self.shading.materials[material as usize].emission;
         }
@@ -351,19 +273,19 @@ impl<'a> Rasterizer<'a> {
         self.bin();
         let this = &*self;
         let background = format.pixel(this.settings.background);
-        let tiles_x = w.div_ceil(TILE);
+        let tiles_x = w.div_ceil(BIN);
         // Flat and Gouraud colours are made as the triangles are drawn;
         // Phong shading waits for the samples that stay visible.
         let phong = this.settings.shading == ShadingMode::Phong;
-        out.par_chunks_mut((w * TILE) as usize)
+        out.par_chunks_mut((w * BIN) as usize)
             .enumerate()
             .for_each(|(band, rows)| {
-                let mut raster = tile::TileRaster::new(TILE, &this.samples);
+                let mut raster = tile::TileRaster::new(BIN, &this.samples);
                 let mut scratch = Scratch::default();
                 for tx in 0..tiles_x {
                     let k = (band as u32 * tiles_x + tx) as usize;
-                    let (x0, y0) = (tx * TILE, band as u32 * TILE);
-                    let (tw, th) = (TILE.min(w - x0), TILE.min(h - y0));
+                    let (x0, y0) = (tx * BIN, band as u32 * BIN);
+                    let (tw, th) = (BIN.min(w - x0), BIN.min(h - y0));
                     if this.bins.iter().all(|b| b.start[k] == b.start[k + 1]) {
                         // Nothing drawn here: the background.
                         for py in 0..th {
@@ -827,8 +749,8 @@ impl<'a> Rasterizer<'a> {
         // clipping transform theirs again.
         proj.vertices(&self.mesh.positions, &mut self.vertices);
         let (w, h) = (proj.width as i64, proj.height as i64);
-        let tiles_x = proj.width.div_ceil(TILE) as i64;
-        let tiles_y = proj.height.div_ceil(TILE) as i64;
+        let tiles_x = proj.width.div_ceil(BIN) as i64;
+        let tiles_y = proj.height.div_ceil(BIN) as i64;
         let samples = tile::SampleBox::of(&self.samples);
         let n = self.mesh.triangles.len();
         let chunk = n
@@ -860,7 +782,7 @@ impl<'a> Rasterizer<'a> {
                     let [(px0, px1), (py0, py1)] = samples.pixels(t);
                     let (px0, px1) = (px0.max(0), px1.min(w - 1));
                     let (py0, py1) = (py0.max(0), py1.min(h - 1));
-                    let tile = |p: i64| (p / TILE as i64) as u32;
+                    let tile = |p: i64| (p / BIN as i64) as u32;
                     (px0 <= px1 && py0 <= py1).then(|| [tile(px0), tile(px1), tile(py0), tile(py1)])
                 }));
                 bin.start.clear();
@@ -904,11 +826,10 @@ impl<'a> Rasterizer<'a> {
 }
 
 /// Renders the scene with the rasterizer and its `[render]` settings.
-pub fn render(scene: &Scene) -> (Film, RenderStats) {
-    let start = Instant::now();
+pub fn render(scene: &Scene) -> Film {
     let s = &scene.settings;
-    let settings = RasterSettings::of(s);
-    let mut r = Rasterizer::new(scene, settings, s.tessellation[0], s.tessellation[1]);
+    let [rings, segments] = s.raster.tessellation;
+    let mut r = Rasterizer::new(scene, s.raster, rings, segments);
     let (w, h) = (scene.camera.width, scene.camera.height);
     let mut image = vec![Rgb::BLACK; (w * h) as usize];
     r.frame(&mut image, |l| l);
@@ -916,12 +837,7 @@ pub fn render(scene: &Scene) -> (Film, RenderStats) {
     for (i, l) in image.iter().enumerate() {
         film.add_sample(i as u32 % w, i as u32 / w, *l);
     }
-    let stats = RenderStats {
-        rays: 0,
-        samples: w as u64 * h as u64 * s.spp as u64,
-        elapsed: start.elapsed(),
-    };
-    (film, stats)
+    film
 }
 
 #[cfg(test)]

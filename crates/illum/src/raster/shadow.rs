@@ -16,8 +16,9 @@ use glam::{Vec3, Vec4};
 use super::mesh::RasterMesh;
 use super::setup::{self, Projection, SUBPIXEL};
 use super::tile::{Paint, TileRaster, TriangleId};
-use crate::light::Source;
-use crate::scene::Camera;
+use crate::light::{LightSample, Source};
+use crate::scene::{Camera, Scene};
+use crate::shade::{RayCount, Surface, Visibility};
 
 /// One view of the light: its projection and the nearest 1/w per texel.
 #[derive(Clone, Debug)]
@@ -37,6 +38,28 @@ pub struct ShadowMap {
     /// (directional), for choosing a cube face.
     origin: Vec3,
     size: u32,
+}
+
+/// V by each light's shadow map, where it has one (`shadows = true`);
+/// V = 1 for the others. Indexed like the scene's lights.
+#[derive(Clone, Copy, Debug)]
+pub struct ShadowMaps<'a>(pub &'a [Option<ShadowMap>]);
+
+impl Visibility for ShadowMaps<'_> {
+    const TRACED: bool = false;
+
+    fn visible(
+        &self,
+        _: &Scene,
+        s: &Surface,
+        light: usize,
+        _: &LightSample,
+        _: &mut RayCount,
+    ) -> bool {
+        self.0[light]
+            .as_ref()
+            .is_none_or(|m| m.visible(s.it.p, s.ng))
+    }
 }
 
 impl ShadowMap {

@@ -7,6 +7,7 @@ use glam::{Vec2, Vec3, Vec4};
 use super::setup::{Projection, ScreenTriangle, setup};
 use super::tile::{Paint, TileRaster};
 use super::*;
+use crate::scene::Interpolation;
 use crate::test_support::scene;
 
 const W: u32 = 64;
@@ -216,21 +217,22 @@ fn perspective_correct_interpolation_finds_the_point_the_camera_ray_hits() {
 }
 
 fn render(text: &str, shading: ShadingMode) -> Vec<Rgb> {
-    let s = scene(text);
+    let mut s = scene(text);
+    s.settings.spp = 1;
     let settings = RasterSettings {
         shading,
         interpolation: Interpolation::Perspective,
         cull_backfaces: false,
-        spp: 1,
         background: Rgb::BLACK,
         clamp_vertex_colours: false,
-        shadow_map_size: 0,
+        shadows: false,
+        ..s.settings.raster
     };
     let mut r = Rasterizer::new(
         &s,
         settings,
-        s.settings.tessellation[0],
-        s.settings.tessellation[1],
+        s.settings.raster.tessellation[0],
+        s.settings.raster.tessellation[1],
     );
     let mut image = vec![Rgb::BLACK; (s.camera.width * s.camera.height) as usize];
     r.frame(&mut image, |l| l);
@@ -327,7 +329,7 @@ fn the_same_image_with_one_and_two_threads() {
         [ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong].map(|m| (spp, m))
     }) {
         s.settings.spp = spp;
-        s.settings.shading = shading;
+        s.settings.raster.shading = shading;
         let with = |threads| {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)
@@ -355,7 +357,7 @@ fn phong_shading_of_a_floor_is_the_local_model_where_each_pixel_ray_hits_it() {
         [[shape]]\ntype = \"quad\"\ncorner = [0, 0, 3]\nu = [3, 0, 0]\nv = [0, 0, -6]\nmaterial = \"metal\"\n";
     let s = scene(text);
     let image = render(text, ShadingMode::Phong);
-    let r = Rasterizer::new(&s, RasterSettings::of(&s.settings), 4, 8);
+    let r = Rasterizer::new(&s, s.settings.raster, 4, 8);
     let (mut checked, mut worst) = (0, 0.0f32);
     for (i, shown) in image.iter().enumerate() {
         let (x, y) = ((i % 64) as f32 + 0.5, (i / 64) as f32 + 0.5);
@@ -380,7 +382,7 @@ fn phong_shading_of_a_floor_is_the_local_model_where_each_pixel_ray_hits_it() {
 }
 
 fn render_film(s: &Scene) -> Vec<u32> {
-    let (film, _) = super::render(s);
+    let film = super::render(s);
     film.pixels()
         .iter()
         .flat_map(|p| p.to_array().map(f32::to_bits))
@@ -408,9 +410,9 @@ fn shadow_maps_put_the_shadows_where_the_ray_tracer_does() {
         );
         let mut s = scene(&text);
         s.settings.renderer = crate::scene::RendererKind::Raster;
-        let (raster, _) = super::render(&s);
+        let raster = super::render(&s);
         s.settings.renderer = crate::scene::RendererKind::Direct;
-        let (direct, _) = crate::render::render(&s, &|_, _| {});
+        let (direct, _) = crate::render::render(&s, &|_, _| {}).unwrap();
         let ambient = 0.5 * 0.1;
         let shadowed = |l: f32| (l - ambient).abs() < 1e-6;
         let (mut both, mut differ) = (0, 0);
@@ -448,7 +450,7 @@ fn eight_lanes_shade_as_the_local_model_does_point_by_point() {
         [[light]]\ntype = \"ambient\"\nintensity = [0.1, 0.1, 0.2]\n\
         [[shape]]\ntype = \"sphere\"\ncenter = [0, 0, 0]\nradius = 1\nmaterial = \"lambert\"\n";
     let s = scene(text);
-    let settings = RasterSettings::of(&s.settings);
+    let settings = s.settings.raster;
     let r = Rasterizer::new(&s, settings, 8, 16);
     let packets = r.packets.as_ref().expect("delta lights only");
     let mut rng = crate::test_support::Rng::new(11);
@@ -489,11 +491,11 @@ fn a_rasterizer_switched_to_another_mode_draws_what_a_new_one_does() {
     let fresh = |shading| {
         let settings = RasterSettings {
             shading,
-            ..RasterSettings::of(&s.settings)
+            ..s.settings.raster
         };
         draw(&mut Rasterizer::new(&s, settings, 8, 16))
     };
-    let mut r = Rasterizer::new(&s, RasterSettings::of(&s.settings), 8, 16);
+    let mut r = Rasterizer::new(&s, s.settings.raster, 8, 16);
     for shading in [
         ShadingMode::Flat,
         ShadingMode::Gouraud,

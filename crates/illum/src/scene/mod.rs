@@ -7,120 +7,26 @@ mod material;
 mod obj;
 mod parse;
 mod reader;
+mod settings;
 
 use std::path::Path;
 
 pub use camera::{Camera, MAX_PIXELS, MAX_SIDE, check_resolution};
 pub use material::MODELS;
 pub use obj::{load_obj, parse_obj};
+pub use settings::{
+    Interpolation, MAX_LIGHT_SAMPLES, MAX_SPP, RasterSettings, RenderSettings, RendererKind,
+    ShadingMode, TraceSettings,
+};
 
 use glam::Vec3;
 
+use crate::accel::{Bvh, Primitive, Shape};
 use crate::brdf::Model;
 use crate::error::{Error, Result};
 use crate::geometry::{Disk, Mesh, Ray, Sphere, TriangleRef, barycentric_point, gamma};
 use crate::light::{AmbientLight, AreaLight, Emitter, Source};
-use crate::raster::{Interpolation, ShadingMode};
-use crate::sampling::SamplerKind;
 use crate::spectrum::Spectrum;
-use crate::trace::bvh::{Bvh, Primitive, Shape};
-
-/// The renderers a scene can ask for.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum RendererKind {
-    /// Local illumination with shadow rays (`trace::direct`).
-    Direct,
-    /// The software rasterizer: flat, Gouraud or Phong shading (`raster`).
-    Raster,
-    /// Global illumination by path tracing (`trace::path`).
-    Path,
-}
-
-impl RendererKind {
-    pub const NAMES: &[&str] = &["direct", "raster", "path"];
-
-    pub fn from_name(name: &str) -> Option<Self> {
-        match name {
-            "direct" => Some(Self::Direct),
-            "raster" => Some(Self::Raster),
-            "path" => Some(Self::Path),
-            _ => None,
-        }
-    }
-}
-
-/// The `[render]` table.
-#[derive(Clone, Debug, PartialEq)]
-pub struct RenderSettings {
-    pub renderer: RendererKind,
-    /// Samples per pixel.
-    pub spp: u32,
-    pub seed: u64,
-    /// Longest path, in segments (1 = emitters seen directly, 2 = direct light).
-    pub max_depth: u32,
-    /// The path tracer's Russian roulette starts at this many segments.
-    pub rr_depth: u32,
-    /// How the numbers after the pixel position are drawn.
-    pub sampler: SamplerKind,
-    /// Where to write the image, relative to the working directory.
-    pub output: Option<std::path::PathBuf>,
-    /// Render at sampled wavelengths instead of in RGB (`crate::spectral`).
-    pub spectral: bool,
-    /// Stratified samples per area or environment light (and as many BRDF
-    /// samples for multiple importance sampling) at each shaded point.
-    pub light_samples: u32,
-    /// Combine light and BRDF sampling by multiple importance sampling (the
-    /// power heuristic); else sample lights only.
-    pub mis: bool,
-    /// The rasterizer's polygon shading.
-    pub shading: ShadingMode,
-    /// The rasterizer's attribute interpolation.
-    pub interpolation: Interpolation,
-    /// The rasterizer skips triangles facing away from the camera.
-    pub cull_backfaces: bool,
-    /// How finely the rasterizer tessellates spheres and disks: [rings, segments].
-    pub tessellation: [u32; 2],
-    /// Radiance where the rasterizer sees no surface.
-    pub background: Spectrum,
-    /// Meshes without vertex normals are smoothed across edges whose faces
-    /// meet at less than this angle \[degrees\] (rasterizer).
-    pub crease_angle: f32,
-    /// The rasterizer's shadows of delta lights by shadow mapping.
-    pub shadows: bool,
-    /// Texels per side of each shadow map.
-    pub shadow_map_size: u32,
-}
-
-/// Largest accepted light samples per shaded point.
-pub const MAX_LIGHT_SAMPLES: u32 = 4096;
-
-/// Largest accepted samples per pixel.
-pub const MAX_SPP: u32 = 1 << 20;
-
-impl Default for RenderSettings {
-    fn default() -> Self {
-        Self {
-            renderer: RendererKind::Direct,
-            spp: 16,
-            seed: 0,
-            max_depth: 8,
-            rr_depth: 5,
-            sampler: SamplerKind::Independent,
-            output: None,
-            spectral: false,
-            light_samples: 1,
-            mis: true,
-            shading: ShadingMode::Phong,
-            interpolation: Interpolation::Perspective,
-            cull_backfaces: false,
-            tessellation: [48, 96],
-            background: Spectrum::BLACK,
-            crease_angle: 60.0,
-            shadows: false,
-            shadow_map_size: 1024,
-        }
-    }
-}
 
 /// A named material: a lighting model and an emitted radiance.
 #[derive(Clone, Debug, PartialEq)]

@@ -2,9 +2,11 @@
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::str::FromStr;
 use std::sync::Arc;
 
 use glam::Vec3;
+use strum::VariantNames;
 
 use super::ReadFile;
 use super::doc::{self, Value};
@@ -20,8 +22,6 @@ use crate::light::{
     AmbientLight, DirectionalLight, EnvironmentLight, EnvironmentMap, PointLight,
     Source as LightSource, SpotLight,
 };
-use crate::raster::{Interpolation, ShadingMode};
-use crate::sampling::SamplerKind;
 use crate::spectrum::Spectrum;
 
 pub(super) fn parse(text: &str, file: &Path, read_file: ReadFile) -> Result<Scene> {
@@ -167,7 +167,7 @@ fn render(t: &Table) -> Result<RenderSettings> {
     ])?;
     let mut s = RenderSettings::default();
     if let Some(f) = t.get("renderer") {
-        s.renderer = named(&f, "renderer", RendererKind::from_name, RendererKind::NAMES)?;
+        s.renderer = named(&f, "renderer")?;
     }
     if let Some(f) = t.get("spp") {
         s.spp = f.integer(1, MAX_SPP as i64)? as u32;
@@ -176,13 +176,13 @@ fn render(t: &Table) -> Result<RenderSettings> {
         s.seed = f.integer(0, i64::MAX)? as u64;
     }
     if let Some(f) = t.get("max_depth") {
-        s.max_depth = f.integer(1, 1024)? as u32;
+        s.trace.max_depth = f.integer(1, 1024)? as u32;
     }
     if let Some(f) = t.get("sampler") {
-        s.sampler = named(&f, "sampler", SamplerKind::from_name, SamplerKind::NAMES)?;
+        s.sampler = named(&f, "sampler")?;
     }
     if let Some(f) = t.get("rr_depth") {
-        s.rr_depth = f.integer(1, 1024)? as u32;
+        s.trace.rr_depth = f.integer(1, 1024)? as u32;
     }
     if let Some(f) = t.get("spectral") {
         s.spectral = f.bool()?;
@@ -197,18 +197,13 @@ fn render(t: &Table) -> Result<RenderSettings> {
         s.mis = f.bool()?;
     }
     if let Some(f) = t.get("shading") {
-        s.shading = named(&f, "shading", ShadingMode::from_name, ShadingMode::NAMES)?;
+        s.raster.shading = named(&f, "shading")?;
     }
     if let Some(f) = t.get("interpolation") {
-        s.interpolation = named(
-            &f,
-            "interpolation",
-            Interpolation::from_name,
-            Interpolation::NAMES,
-        )?;
+        s.raster.interpolation = named(&f, "interpolation")?;
     }
     if let Some(f) = t.get("cull_backfaces") {
-        s.cull_backfaces = f.bool()?;
+        s.raster.cull_backfaces = f.bool()?;
     }
     if let Some(f) = t.get("tessellation") {
         let [rings, segments] = f.numbers::<2>()?;
@@ -216,19 +211,19 @@ fn render(t: &Table) -> Result<RenderSettings> {
         if !(ok(rings, 2.0) && ok(segments, 3.0)) {
             return Err(f.error("[rings, segments] must be integers in 2..=4096 and 3..=4096"));
         }
-        s.tessellation = [rings as u32, segments as u32];
+        s.raster.tessellation = [rings as u32, segments as u32];
     }
     if let Some(f) = t.get("background") {
-        s.background = f.color(None)?;
+        s.raster.background = f.color(None)?;
     }
     if let Some(f) = t.get("shadows") {
-        s.shadows = f.bool()?;
+        s.raster.shadows = f.bool()?;
     }
     if let Some(f) = t.get("shadow_map_size") {
-        s.shadow_map_size = f.integer(16, 8192)? as u32;
+        s.raster.shadow_map_size = f.integer(16, 8192)? as u32;
     }
     if let Some(f) = t.get("crease_angle") {
-        s.crease_angle = f.number_where(
+        s.raster.crease_angle = f.number_where(
             |a| (0.0..=180.0).contains(&a),
             "the crease angle must be in [0, 180] degrees",
         )?;
@@ -244,12 +239,12 @@ fn render(t: &Table) -> Result<RenderSettings> {
 }
 
 /// A string field naming one of `names`.
-fn named<T>(f: &Field, what: &str, from_name: fn(&str) -> Option<T>, names: &[&str]) -> Result<T> {
+fn named<T: FromStr + VariantNames>(f: &Field, what: &str) -> Result<T> {
     let name = f.str()?;
-    from_name(name).ok_or_else(|| {
+    name.parse().map_err(|_| {
         f.error(format!(
             "unknown {what} `{name}`; expected one of: {}",
-            names.join(", ")
+            T::VARIANTS.join(", ")
         ))
     })
 }
@@ -627,7 +622,7 @@ material = "grey"
         assert_eq!((s.camera.width, s.camera.height), (64, 32));
         assert_eq!(s.camera.fov_deg, 30.0);
         assert_eq!(
-            (s.settings.spp, s.settings.seed, s.settings.max_depth),
+            (s.settings.spp, s.settings.seed, s.settings.trace.max_depth),
             (4, 7, 3)
         );
         assert_eq!(s.settings.output.as_deref(), Some(Path::new("x.exr")));

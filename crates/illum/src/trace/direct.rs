@@ -14,7 +14,7 @@ use crate::brdf::Brdf;
 use crate::geometry::Ray;
 use crate::sampling::PixelSampler;
 use crate::scene::Scene;
-use crate::shade::{RayCount, Shading, Surface, environment, local_illumination};
+use crate::shade::{RayCount, Shading, Surface, Traced, environment, local_illumination};
 use crate::spectrum::Spectrum;
 
 /// The radiance arriving along the camera ray, −d.
@@ -28,7 +28,7 @@ pub fn radiance(
     let mut l = Spectrum::BLACK;
     let mut weight = Spectrum::WHITE;
     let mut ray = *ray;
-    for segment in 1..=scene.settings.max_depth {
+    for segment in 1..=scene.settings.trace.max_depth {
         rays.0 += 1;
         let Some(it) = scene.intersect(&ray, f32::INFINITY) else {
             if let Some((_, sky)) = environment(scene, shading) {
@@ -41,11 +41,11 @@ pub fn radiance(
         if it.ng.dot(wo) > 0.0 {
             l += weight * material.emission;
         }
-        l += weight * local_illumination(scene, shading, &it, wo, sampler, rays);
+        l += weight * local_illumination(scene, shading, &Traced, &it, wo, sampler, rays);
         // Follow the mirror ray of a delta BRDF while segments remain (not
         // from the back of a one-sided surface).
         let behind = !material.two_sided && it.ng.dot(wo) < 0.0;
-        if !material.model.is_delta() || segment == scene.settings.max_depth || behind {
+        if !material.model.is_delta() || segment == scene.settings.trace.max_depth || behind {
             break;
         }
         let surface = Surface::new(shading, &it, wo);
@@ -200,7 +200,7 @@ mod mirror_tests {
         assert_eq!(rays, 2, "the camera ray and one mirror ray");
         // With max_depth = 1 the mirror ray is not followed: black.
         let mut s1 = s.clone();
-        s1.settings.max_depth = 1;
+        s1.settings.trace.max_depth = 1;
         let l = trace(&s1, &ray).0;
         assert_eq!(l, Spectrum::BLACK);
     }

@@ -25,7 +25,9 @@ use crate::geometry::Ray;
 use crate::light::{Light, Reached};
 use crate::sampling::PixelSampler;
 use crate::scene::{Interaction, Scene};
-use crate::shade::{RayCount, Shading, Surface, direct_lighting, environment, power_heuristic};
+use crate::shade::{
+    RayCount, Shading, Surface, Traced, direct_lighting, environment, power_heuristic,
+};
 use crate::spectrum::Spectrum;
 
 /// The radiance arriving along the camera ray, −d.
@@ -37,7 +39,7 @@ pub fn radiance(
     rays: &mut RayCount,
 ) -> Spectrum {
     let mut path = Path::new(*ray);
-    for depth in 1..=scene.settings.max_depth {
+    for depth in 1..=scene.settings.trace.max_depth {
         let Some((it, wo)) = arrive(scene, shading, &mut path, depth, rays) else {
             break;
         };
@@ -107,7 +109,7 @@ pub(super) fn arrive(
         path.l += path.beta * material.emission * w;
     }
     // The end of the path, or a one-sided surface from behind.
-    let end = depth == scene.settings.max_depth || (!front && !material.two_sided);
+    let end = depth == scene.settings.trace.max_depth || (!front && !material.two_sided);
     (!end).then_some((it, wo))
 }
 
@@ -127,7 +129,7 @@ pub(super) fn scatter(
 ) -> bool {
     let surface = Surface::new(shading, it, wo);
     let delta = surface.model.is_delta();
-    let (direct, _) = direct_lighting(scene, shading, &surface, 1, !delta, sampler, rays);
+    let (direct, _) = direct_lighting(scene, shading, &Traced, &surface, 1, !delta, sampler, rays);
     path.l += path.beta * direct;
     let Some(s) = surface.model.sample(surface.wo_local, sampler.next_2d()) else {
         return false;
@@ -153,7 +155,7 @@ pub(super) fn survives_roulette(
     depth: u32,
     sampler: &mut PixelSampler,
 ) -> bool {
-    if depth >= scene.settings.rr_depth {
+    if depth >= scene.settings.trace.rr_depth {
         let q = path.beta.max_component().min(0.95);
         if sampler.next_1d() >= q {
             return false;

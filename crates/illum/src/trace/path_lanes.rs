@@ -117,7 +117,7 @@ pub fn render_jobs(
     mut done: impl FnMut(usize, Spectrum),
     rays: &mut RayCount,
 ) {
-    if scene.settings.max_depth == 0 {
+    if scene.settings.trace.max_depth == 0 {
         // No segment: path::radiance traces nothing either.
         (0..jobs).for_each(|job| done(job, Spectrum::BLACK));
         return;

@@ -7,7 +7,9 @@ use crate::geometry::{Mesh, Ray};
 use crate::light::{AmbientLight, EnvironmentLight, Source};
 use crate::raster::uv_sphere;
 use crate::sampling::PixelSampler;
-use crate::scene::{Camera, Geometry, Material, Object, RenderSettings, RendererKind, Scene};
+use crate::scene::{
+    Camera, Geometry, Material, Object, RenderSettings, RendererKind, Scene, TraceSettings,
+};
 use crate::shade::{RayCount, Shading};
 use crate::spectrum::Spectrum;
 use crate::stats::Estimate;
@@ -35,8 +37,10 @@ fn path_red(s: &Scene, ray: &Ray, sampler: &mut PixelSampler) -> f64 {
 fn settings(max_depth: u32, rr_depth: u32) -> RenderSettings {
     RenderSettings {
         renderer: RendererKind::Path,
-        max_depth,
-        rr_depth,
+        trace: TraceSettings {
+            max_depth,
+            rr_depth,
+        },
         ..RenderSettings::default()
     }
 }

@@ -323,8 +323,8 @@ impl Bvh {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::accel::{Primitive, Shape};
     use crate::test_support::Rng;
-    use crate::trace::bvh::{Primitive, Shape};
     use glam::Vec3;
 
     #[test]
