@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use illum::brdf::{Brdf, Model};
 use illum::geometry::Vec3;
+use illum::params::Spec;
 use illum::scene;
 
 use crate::BadInput;
@@ -24,6 +25,18 @@ pub enum Command {
     /// Render a sphere of each material under a fixed studio light (the
     /// preview of docs/lighting-models.md), side by side, to an image.
     Sphere(SphereArgs),
+    /// Every parameter of a model (or of all): type, range, default, unit
+    /// and meaning, as a table or as JSON.
+    Params(ParamsArgs),
+}
+
+#[derive(clap::Args)]
+pub struct ParamsArgs {
+    /// The model (lambert, mirror, phong, blinn-phong, cook-torrance); all if not given.
+    model: Option<String>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(clap::Args)]
@@ -60,7 +73,8 @@ pub struct SphereArgs {
 #[derive(clap::Args)]
 struct Materials {
     /// A material as the keys of a scene file's [[material]] table, e.g.
-    /// 'model = "cook-torrance", conductor = "Cu", roughness = 0.2'. Repeatable.
+    /// 'model = "cook-torrance", conductor = "Cu", roughness = 0.2'
+    /// (`illum brdf params` lists each model's keys). Repeatable.
     #[arg(long = "material", value_name = "TOML")]
     inline: Vec<String>,
     /// A scene file to take materials from, with --name.
@@ -170,7 +184,35 @@ pub fn run(cmd: Command) -> Result<()> {
         Command::Plot(a) => plot(a),
         Command::Heatmap(a) => heatmap(a),
         Command::Sphere(a) => sphere(a),
+        Command::Params(a) => params(a),
     }
+}
+
+fn params(a: ParamsArgs) -> Result<()> {
+    let specs: Vec<&Spec> = match &a.model {
+        None => illum::brdf::MODELS.iter().map(|m| m.spec).collect(),
+        Some(name) => {
+            let m = illum::brdf::model_spec(name).ok_or_else(|| {
+                BadInput(format!(
+                    "unknown model `{name}`; expected one of: {}",
+                    illum::brdf::MODEL_NAMES.join(", ")
+                ))
+            })?;
+            vec![m.spec]
+        }
+    };
+    if a.json {
+        let json: Vec<_> = specs.iter().map(|s| crate::params::json(s)).collect();
+        let json = match &a.model {
+            Some(_) => json.into_iter().next().expect("one spec"),
+            None => serde_json::Value::Array(json),
+        };
+        println!("{}", serde_json::to_string_pretty(&json)?);
+    } else {
+        let tables: Vec<String> = specs.iter().map(|s| crate::params::table(s)).collect();
+        print!("{}", tables.join("\n"));
+    }
+    Ok(())
 }
 
 fn eval(a: EvalArgs) -> Result<()> {

@@ -256,7 +256,7 @@ fn replace_models(scene: &mut Scene, name: &str) -> Result<()> {
             other => {
                 return Err(BadInput(format!(
                     "--model {other}: expected one of: {}",
-                    scene::MODELS.join(", ")
+                    illum::brdf::MODEL_NAMES.join(", ")
                 ))
                 .into());
             }

@@ -11,6 +11,7 @@ mod compare;
 mod compare_images;
 mod interrupt;
 mod merge;
+mod params;
 mod plot;
 mod radiometry;
 mod render;

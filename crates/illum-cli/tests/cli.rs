@@ -863,3 +863,41 @@ fn exr_bits(path: &Path) -> Vec<u32> {
     let img = illum::film::read_image(path).unwrap();
     img.pixels.iter().flatten().map(|v| v.to_bits()).collect()
 }
+
+#[test]
+fn brdf_params_prints_each_parameter_with_range_default_and_unit() {
+    let dir = workdir("params");
+    let o = illum(&["brdf", "params", "cook-torrance"], &dir);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    // The course's Cook–Torrance keys with the ranges and defaults of
+    // docs/scene-format.md.
+    for (key, default, range) in [
+        ("diffuse", "0", "[0, 1]"),
+        ("distribution", "\"beckmann\"", "beckmann, ggx"),
+        ("shadowing", "\"v-groove\"", "v-groove, smith"),
+        ("roughness", "0.3", "(0, 10]"),
+        ("normalization", "\"physical\"", "physical, course"),
+        ("ior", "none: ior = 1.5", "(0, 10]"),
+        ("f0", "none: ior = 1.5", "[0, 1]"),
+    ] {
+        let line = text
+            .lines()
+            .find(|l| l.split_whitespace().next() == Some(key))
+            .unwrap_or_else(|| panic!("no line for {key}:\n{text}"));
+        assert!(line.contains(default) && line.contains(range), "{line}");
+    }
+    let o = illum(&["brdf", "params", "cook-torrance", "--json"], &dir);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let params = json["params"].as_array().unwrap();
+    assert_eq!(params.len(), text.lines().count() - 2, "the same rows");
+    let roughness = params.iter().find(|p| p["name"] == "roughness").unwrap();
+    assert_eq!(roughness["default"], 0.3);
+    assert_eq!(roughness["interval"]["min"], 0.0);
+    assert_eq!(roughness["interval"]["min_open"], true);
+    assert_eq!(roughness["interval"]["max"], 10.0);
+    let o = illum(&["brdf", "params", "ward"], &dir);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("lambert, mirror, phong, blinn-phong, cook-torrance"));
+}

@@ -27,6 +27,7 @@ pub mod film;
 pub mod geometry;
 pub mod lanes;
 pub mod light;
+pub mod params;
 pub mod radiometry;
 pub mod raster;
 pub mod render;

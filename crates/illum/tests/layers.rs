@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 const LAYERS: &[&[&str]] = &[
     &["error", "Error", "Result", "stats"],
     &["lanes", "sampling", "spectrum"],
-    &["geometry", "distribution"],
+    &["geometry", "distribution", "params"],
     &["film", "radiometry"],
     &["brdf", "light"],
     &["accel"],

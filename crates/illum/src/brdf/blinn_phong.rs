@@ -12,7 +12,8 @@
 //! Sampling draws H from the density (m+1)/(2π) cos^m θ_H and reflects V
 //! about it: p(L) = p(H) / (4 V·H).
 //!
-//! The model itself is [`super::Phong`] with [`super::phong::Highlight::HalfVector`].
+//! The model itself is [`super::Phong`] with [`super::phong::Highlight::HalfVector`];
+//! its parameters are Phong's ([`SPEC`]).
 
 use std::f32::consts::PI;
 
@@ -20,6 +21,14 @@ use glam::{Vec2, Vec3};
 
 use super::lobe::{phong_lobe, phong_lobe_pdf, reflect_about};
 use crate::lanes::Lane;
+use crate::params::Spec;
+
+/// `model = "blinn-phong"`.
+pub const SPEC: Spec = Spec {
+    name: "blinn-phong",
+    meaning: "Blinn–Phong: a diffuse term plus the lobe ⟨N·H⟩^m",
+    params: super::phong::PARAMS,
+};
 
 /// ⟨N·H⟩^m from N·L, N·V and L·V (both on the upper side): H = (L + V)/|L + V|
 /// with |L + V|² = 2 + 2 L·V, so N·H = (N·L + N·V)/√(2 + 2 L·V).

@@ -13,14 +13,7 @@
 //! I = r_a I + I_L (r_d N·L + F D_course G), as the BRDF
 //! f = r_d + F · D_course · G / (N·L). Not physical.
 //!
-//! | parameter | meaning | range | default |
-//! |---|---|---|---|
-//! | `diffuse` r_d | diffuse reflectance | [0, 1] | 0 |
-//! | `distribution` | D: `beckmann` or `ggx` | | `beckmann` |
-//! | `shadowing` | G: `v-groove` or `smith` | | `v-groove` |
-//! | `roughness` m | RMS facet slope | (0, 10] | 0.3 |
-//! | Fresnel | `conductor = "Cu"`, `eta` + `k`, `ior`, or `f0` | | `ior = 1.5` |
-//! | `normalization` | `physical` or `course` | | `physical` |
+//! Parameters: [`SPEC`], with the Fresnel keys (default `ior = 1.5`).
 //!
 //! Sampling: facet normals from D (visible normals for GGX) reflected about
 //! V, mixed half and half with the cosine hemisphere when r_d > 0.
@@ -32,10 +25,67 @@ use glam::{Vec2, Vec3};
 use super::lobe::{cosine_hemisphere_pdf, mixture, reflect_about};
 use super::microfacet::v_groove;
 use super::{Brdf, BrdfSample, Fresnel, Microfacet};
+use crate::params::{Default, Interval, Kind, Param, ParamError, Spec, Values};
 use crate::spectrum::Spectrum;
 
+/// `model = "cook-torrance"`.
+pub const SPEC: Spec = Spec {
+    name: "cook-torrance",
+    meaning: "Cook–Torrance: a diffuse term plus mirroring microfacets, F·D·G",
+    params: &PARAMS,
+};
+
+const PARAMS: [Param; 10] = {
+    let own = [
+        Param {
+            name: "diffuse",
+            kind: Kind::Colour(Interval::closed(0.0, 1.0)),
+            default: Default::Grey(0.0),
+            unit: "",
+            meaning: "r_d, the diffuse reflectance",
+        },
+        Param {
+            name: "distribution",
+            kind: Kind::Choice(<super::Distribution as strum::VariantNames>::VARIANTS),
+            default: Default::Choice("beckmann"),
+            unit: "",
+            meaning: "D, the facet-normal distribution",
+        },
+        Param {
+            name: "shadowing",
+            kind: Kind::Choice(<Shadowing as strum::VariantNames>::VARIANTS),
+            default: Default::Choice("v-groove"),
+            unit: "",
+            meaning: "G: Cook and Torrance's V-grooves or Smith's G₁(L) G₁(V)",
+        },
+        Param {
+            name: "roughness",
+            kind: Kind::Number(Interval::open_closed(0.0, 10.0)),
+            default: Default::Number(0.3),
+            unit: "",
+            meaning: "m, the RMS slope of the facets (Beckmann's α in pbrt and Mitsuba)",
+        },
+        Param {
+            name: "normalization",
+            kind: Kind::Choice(<Normalization as strum::VariantNames>::VARIANTS),
+            default: Default::Choice("physical"),
+            unit: "",
+            meaning: "physical: f = r_d/π + F·D·G/(4(N·L)(N·V)); course: the slides' f = r_d + F·D_course·G/(N·L)",
+        },
+    ];
+    let fresnel = super::fresnel::params("ior = 1.5");
+    let mut all = [own[0]; 10];
+    let mut i = 0;
+    while i < 10 {
+        all[i] = if i < 5 { own[i] } else { fresnel[i - 5] };
+        i += 1;
+    }
+    all
+};
+
 /// The masking–shadowing term G.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, strum::EnumString, strum::VariantNames)]
+#[strum(serialize_all = "kebab-case")]
 pub enum Shadowing {
     /// Cook and Torrance's V-grooves.
     VGroove,
@@ -44,7 +94,8 @@ pub enum Shadowing {
 }
 
 /// Which of the course's two formulas.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, strum::EnumString, strum::VariantNames)]
+#[strum(serialize_all = "kebab-case")]
 pub enum Normalization {
     Physical,
     Course,
@@ -60,6 +111,20 @@ pub struct CookTorrance {
 }
 
 impl CookTorrance {
+    /// The model of [`SPEC`]'s values.
+    pub fn from_params(v: &Values) -> Result<Self, ParamError> {
+        Ok(Self {
+            diffuse: v.colour("diffuse")?,
+            microfacet: Microfacet {
+                distribution: v.choice("distribution")?,
+                roughness: v.number("roughness")?,
+            },
+            shadowing: v.choice("shadowing")?,
+            fresnel: Fresnel::from_params(v, Fresnel::Dielectric { eta: 1.5 })?,
+            normalization: v.choice("normalization")?,
+        })
+    }
+
     fn g(&self, wi: Vec3, wo: Vec3, h: Vec3) -> f32 {
         match self.shadowing {
             Shadowing::VGroove => v_groove(wi, wo, h),

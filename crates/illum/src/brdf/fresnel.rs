@@ -16,8 +16,52 @@
 //! `cos_i` is the cosine of the angle between the incident direction and
 //! the (micro)surface normal, both on the same side (cos_i ≥ 0 outside).
 
+use crate::params::{Default, Interval, Kind, Param, ParamError, Values};
 use crate::spectrum::Spectrum;
-use crate::spectrum::ior::Conductor;
+use crate::spectrum::ior::{self, Conductor};
+
+/// The Fresnel keys a model with a Fresnel term takes, at most one of them
+/// given (`eta` with `k`); `default` says what F is when none is.
+pub const fn params(default: &'static str) -> [Param; 5] {
+    let d = Default::Otherwise(default);
+    [
+        Param {
+            name: "conductor",
+            kind: Kind::Choice(ior::CONDUCTORS),
+            default: d,
+            unit: "",
+            meaning: "a measured metal: its tabulated η(λ), κ(λ) (reduced to RGB as Mitsuba 3 does)",
+        },
+        Param {
+            name: "eta",
+            kind: Kind::Colour(Interval::above(0.0)),
+            default: d,
+            unit: "",
+            meaning: "η, the real part of a conductor's complex index η + iκ per channel (with `k`)",
+        },
+        Param {
+            name: "k",
+            kind: Kind::Colour(Interval::at_least(0.0)),
+            default: d,
+            unit: "",
+            meaning: "κ, the extinction coefficient per channel (with `eta`)",
+        },
+        Param {
+            name: "ior",
+            kind: Kind::Number(Interval::open_closed(0.0, 10.0)),
+            default: d,
+            unit: "",
+            meaning: "n, a dielectric's index of refraction: exact unpolarized Fresnel",
+        },
+        Param {
+            name: "f0",
+            kind: Kind::Colour(Interval::closed(0.0, 1.0)),
+            default: d,
+            unit: "",
+            meaning: "F₀, the normal-incidence reflectance of Schlick's approximation",
+        },
+    ]
+}
 
 /// The Fresnel term of a material.
 #[derive(Clone, Debug, PartialEq)]
@@ -34,6 +78,52 @@ pub enum Fresnel {
 }
 
 impl Fresnel {
+    /// The term of the Fresnel keys of [`params`] in `v`, or `default`.
+    pub fn from_params(v: &Values, default: Fresnel) -> Result<Self, ParamError> {
+        const TERMS: [&str; 4] = ["conductor", "eta", "ior", "f0"];
+        let given: Vec<&'static str> = TERMS.into_iter().filter(|k| v.has(k)).collect();
+        if let [first, second, ..] = given[..] {
+            return Err(ParamError::new(
+                &[second],
+                format!(
+                    "give only one Fresnel term: conductor, eta (with k), ior or f0 (`{first}` is given too)"
+                ),
+            ));
+        }
+        let k = v.has("k");
+        match given.first().copied() {
+            None if k => Err(ParamError::new(
+                &["k"],
+                "k (the extinction coefficient) needs eta",
+            )),
+            None => Ok(default),
+            Some("eta") if !k => Err(ParamError::new(
+                &["eta"],
+                "eta needs k, the extinction coefficient (k = 0 for a dielectric; or use ior)",
+            )),
+            Some("eta") => Ok(Fresnel::Conductor {
+                eta: v.colour("eta")?,
+                k: v.colour("k")?,
+            }),
+            Some(_) if k => Err(ParamError::new(
+                &["k"],
+                "k belongs with eta, not with conductor, ior or f0",
+            )),
+            Some("conductor") => {
+                let name = v.choice_name("conductor").unwrap_or_default();
+                ior::conductor(name)
+                    .map(Fresnel::Measured)
+                    .ok_or_else(|| ParamError::new(&["conductor"], "unknown conductor"))
+            }
+            Some("ior") => Ok(Fresnel::Dielectric {
+                eta: v.number("ior")?,
+            }),
+            Some(_) => Ok(Fresnel::Schlick {
+                f0: v.colour("f0")?,
+            }),
+        }
+    }
+
     /// F(cos α) per channel.
     pub fn eval(&self, cos_i: f32) -> Spectrum {
         match self {

@@ -2,9 +2,7 @@
 //!
 //! f_r(wi, wo) = ρ / π
 //!
-//! | parameter | meaning | unit | range | default |
-//! |---|---|---|---|---|
-//! | ρ (`reflectance`) | hemispherical reflectance (albedo), per channel | 1 | [0, 1] | 0.8 |
+//! Parameters: [`SPEC`].
 //!
 //! Under a light that delivers irradiance E at normal incidence the surface
 //! reflects L_o = (ρ/π) E cos θ_i in every direction: the course's
@@ -20,7 +18,21 @@ use glam::{Vec2, Vec3};
 use super::lobe::{cosine_hemisphere, cosine_hemisphere_pdf};
 use super::{Brdf, BrdfSample};
 use crate::lanes::Lane;
+use crate::params::{Default, Interval, Kind, Param, ParamError, Spec, Values};
 use crate::spectrum::Spectrum;
+
+/// `model = "lambert"`.
+pub const SPEC: Spec = Spec {
+    name: "lambert",
+    meaning: "Lambert's ideal diffuse reflector, f = ρ/π",
+    params: &[Param {
+        name: "reflectance",
+        kind: Kind::Colour(Interval::closed(0.0, 1.0)),
+        default: Default::Grey(0.8),
+        unit: "",
+        meaning: "ρ, the hemispherical reflectance (albedo) per channel",
+    }],
+};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Lambert {
@@ -29,6 +41,13 @@ pub struct Lambert {
 }
 
 impl Lambert {
+    /// The model of [`SPEC`]'s values.
+    pub fn from_params(v: &Values) -> Result<Self, ParamError> {
+        Ok(Self {
+            reflectance: v.colour("reflectance")?,
+        })
+    }
+
     /// f_r = ρ/π per channel where N·L > 0 and N·V > 0, for any lanes.
     #[inline(always)]
     pub fn eval_cosines<L: Lane>(&self, cos_i: L, cos_o: L) -> [L; 3] {

@@ -26,7 +26,8 @@ use std::f32::consts::{PI, TAU};
 use glam::{Vec2, Vec3};
 
 /// The shape of the facet-normal distribution.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, strum::EnumString, strum::VariantNames)]
+#[strum(serialize_all = "kebab-case")]
 pub enum Distribution {
     Beckmann,
     Ggx,

@@ -6,19 +6,40 @@
 //! pair of directions. A sample returns L = R(V) with pdf 1 and
 //! f = F / cos θ, so that f cos θ / pdf = F.
 //!
-//! | parameter | meaning | default |
-//! |---|---|---|
-//! | Fresnel (`conductor`, `eta` + `k`, `ior` or `f0`) | reflectance F(λ, θ) | `f0 = 1` (reflects everything) |
+//! Parameters: [`SPEC`], the Fresnel keys (default `f0 = 1`: reflects
+//! everything).
 
 use glam::{Vec2, Vec3};
 
 use super::lobe::reflect;
 use super::{Brdf, BrdfSample, Fresnel};
+use crate::params::{ParamError, Spec, Values};
 use crate::spectrum::Spectrum;
+
+/// `model = "mirror"`.
+pub const SPEC: Spec = Spec {
+    name: "mirror",
+    meaning: "the perfect mirror weighted by a Fresnel term F, f = F δ(L − R(V)) / cos θ",
+    params: &FRESNEL,
+};
+
+const FRESNEL: [crate::params::Param; 5] = super::fresnel::params("f0 = 1, reflects everything");
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mirror {
     pub fresnel: Fresnel,
+}
+
+impl Mirror {
+    /// The model of [`SPEC`]'s values.
+    pub fn from_params(v: &Values) -> Result<Self, ParamError> {
+        let white = Fresnel::Schlick {
+            f0: Spectrum::WHITE,
+        };
+        Ok(Self {
+            fresnel: Fresnel::from_params(v, white)?,
+        })
+    }
 }
 
 impl Brdf for Mirror {

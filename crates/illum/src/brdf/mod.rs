@@ -29,6 +29,64 @@ pub use phong::Phong;
 #[cfg(test)]
 mod tests;
 
+use crate::params::{ParamError, Spec, Values};
+
+/// A model's parameters and how the model is made of their values.
+pub struct ModelSpec {
+    pub spec: &'static Spec,
+    pub build: fn(&Values) -> Result<Model, ParamError>,
+}
+
+/// Every model, by the name a scene gives (`model = "…"`).
+pub const MODELS: &[ModelSpec] = &[
+    ModelSpec {
+        spec: &lambert::SPEC,
+        build: |v| Ok(Model::Lambert(Lambert::from_params(v)?)),
+    },
+    ModelSpec {
+        spec: &mirror::SPEC,
+        build: |v| Ok(Model::Mirror(Mirror::from_params(v)?)),
+    },
+    ModelSpec {
+        spec: &phong::SPEC,
+        build: |v| {
+            Ok(Model::Phong(Phong::from_params(
+                v,
+                phong::Highlight::MirrorDirection,
+            )?))
+        },
+    },
+    ModelSpec {
+        spec: &blinn_phong::SPEC,
+        build: |v| {
+            Ok(Model::Phong(Phong::from_params(
+                v,
+                phong::Highlight::HalfVector,
+            )?))
+        },
+    },
+    ModelSpec {
+        spec: &cook_torrance::SPEC,
+        build: |v| Ok(Model::CookTorrance(CookTorrance::from_params(v)?)),
+    },
+];
+
+/// The names of [`MODELS`].
+pub const MODEL_NAMES: &[&str] = &{
+    let mut names = [""; MODELS.len()];
+    let mut i = 0;
+    while i < MODELS.len() {
+        names[i] = MODELS[i].spec.name;
+        i += 1;
+    }
+    names
+};
+
+/// The model called `name`.
+pub fn model_spec(name: &str) -> Option<&'static ModelSpec> {
+    MODELS.iter().find(|m| m.spec.name == name)
+}
+
 use glam::{Vec2, Vec3};
 
 use crate::lanes::Lane;
@@ -116,7 +174,6 @@ pub enum Model {
     CookTorrance(CookTorrance),
 }
 
-/// Forwards a method call to the model inside.
 impl Model {
     /// f_r per channel from the cosines N·L, N·V and L·V, for any lanes,
     /// if the model is written over lanes (Lambert and the Phong family;

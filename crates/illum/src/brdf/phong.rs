@@ -14,13 +14,7 @@
 //! The Blinn–Phong lobe ⟨N·H⟩^m ([`super::blinn_phong`]) plugs into the same
 //! model ([`Highlight::HalfVector`]).
 //!
-//! | parameter | meaning | range | default |
-//! |---|---|---|---|
-//! | `ambient` r_a | ambient reflectance | [0, 1] | = `diffuse` |
-//! | `diffuse` r_d / ρ_d | diffuse reflectance | [0, 1] | 0.5 |
-//! | `specular` r_s / ρ_s | specular reflectance | [0, 1] | 0.5 |
-//! | `exponent` m | lobe exponent | ≥ 0 | 32 |
-//! | `form` | `course` or `normalized` | | `course` |
+//! Parameters: [`PARAMS`] (`model = "phong"`: [`SPEC`]).
 //!
 //! Sampling: a mixture of the cosine hemisphere (diffuse) and the lobe
 //! (about R for Phong, about N for the half vector of Blinn–Phong),
@@ -34,10 +28,58 @@ use super::blinn_phong;
 use super::lobe::{cosine_hemisphere_pdf, mixture, phong_lobe, phong_lobe_pdf, reflect};
 use super::{Brdf, BrdfSample};
 use crate::lanes::Lane;
+use crate::params::{Default, Interval, Kind, Param, ParamError, Spec, Values};
 use crate::spectrum::Spectrum;
 
+/// `model = "phong"`.
+pub const SPEC: Spec = Spec {
+    name: "phong",
+    meaning: "Phong: a diffuse term plus the lobe ⟨R·V⟩^m",
+    params: PARAMS,
+};
+
+/// The parameters of the Phong family (Phong and Blinn–Phong).
+pub const PARAMS: &[Param] = &[
+    Param {
+        name: "form",
+        kind: Kind::Choice(<Form as strum::VariantNames>::VARIANTS),
+        default: Default::Choice("course"),
+        unit: "",
+        meaning: "course: the slides' f = r_d + r_s⟨·⟩^m/(N·L), not physical; normalized: f = ρ_d/π + ρ_s (m+2)/(2π)⟨R·V⟩^m (Blinn–Phong: (m+8)/(8π)⟨N·H⟩^m)",
+    },
+    Param {
+        name: "ambient",
+        kind: Kind::Colour(Interval::closed(0.0, 1.0)),
+        default: Default::SameAs("diffuse"),
+        unit: "",
+        meaning: "r_a, the ambient reflectance",
+    },
+    Param {
+        name: "diffuse",
+        kind: Kind::Colour(Interval::closed(0.0, 1.0)),
+        default: Default::Grey(0.5),
+        unit: "",
+        meaning: "r_d (course) or ρ_d (normalized), the diffuse reflectance",
+    },
+    Param {
+        name: "specular",
+        kind: Kind::Colour(Interval::closed(0.0, 1.0)),
+        default: Default::Grey(0.5),
+        unit: "",
+        meaning: "r_s or ρ_s, the specular reflectance; normalized: diffuse + specular ≤ 1 in every channel",
+    },
+    Param {
+        name: "exponent",
+        kind: Kind::Number(Interval::closed(0.0, 1e6)),
+        default: Default::Number(32.0),
+        unit: "",
+        meaning: "m, the lobe exponent (\"Bündelungskoeffizient\")",
+    },
+];
+
 /// Which formula of the course the model follows.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, strum::EnumString, strum::VariantNames)]
+#[strum(serialize_all = "kebab-case")]
 pub enum Form {
     /// The slides' empirical model, f = r_d + r_s ⟨·⟩^m / (N·L).
     Course,
@@ -65,6 +107,26 @@ pub struct Phong {
 }
 
 impl Phong {
+    /// The model of [`PARAMS`]' values with the highlight `highlight`.
+    pub fn from_params(v: &Values, highlight: Highlight) -> Result<Self, ParamError> {
+        let (diffuse, specular) = (v.colour("diffuse")?, v.colour("specular")?);
+        let form = v.choice("form")?;
+        if form == Form::Normalized && (diffuse + specular).max_component() > 1.0 {
+            return Err(ParamError::new(
+                &["specular", "diffuse"],
+                "the normalized form conserves energy only with diffuse + specular ≤ 1 in every channel",
+            ));
+        }
+        Ok(Self {
+            ambient: v.colour("ambient")?,
+            diffuse,
+            specular,
+            exponent: v.number("exponent")?,
+            form,
+            highlight,
+        })
+    }
+
     /// f_r per channel from the cosines N·L, N·V and L·V, for any lanes
     /// (0 where L or V is below the surface). R·V = 2 (N·L)(N·V) − L·V.
     #[inline(always)]

@@ -5,11 +5,23 @@
 //! nothing occludes, so with r_a = ρ a Lambertian surface reflects exactly
 //! ρ · I_a, the physically correct value for that idealised surrounding.
 //!
-//! | parameter | meaning | unit | default |
-//! |---|---|---|---|
-//! | `intensity` I_a | ambient radiance per channel | W/(m² sr) | required |
+//! Parameters: [`SPEC`].
 
+use crate::params::{Default, Interval, Kind, Param, ParamError, Spec, Values};
 use crate::spectrum::Spectrum;
+
+/// `type = "ambient"`.
+pub const SPEC: Spec = Spec {
+    name: "ambient",
+    meaning: "the classic ambient term r_a · I_a, a stand-in for light bounced around the scene (not physical)",
+    params: &[Param {
+        name: "intensity",
+        kind: Kind::Colour(Interval::at_least(0.0)),
+        default: Default::Required,
+        unit: "W/(m² sr)",
+        meaning: "I_a, the ambient radiance per channel",
+    }],
+};
 
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct AmbientLight {
@@ -18,6 +30,13 @@ pub struct AmbientLight {
 }
 
 impl AmbientLight {
+    /// The light of [`SPEC`]'s values.
+    pub fn from_params(v: &Values) -> Result<Self, ParamError> {
+        Ok(Self {
+            intensity: v.colour("intensity")?,
+        })
+    }
+
     /// The ambient radiance reflected by a surface of ambient reflectance r_a.
     pub fn reflected(&self, r_a: Spectrum) -> Spectrum {
         r_a * self.intensity

@@ -22,7 +22,30 @@ use super::{Light, LightSample, Reached};
 use crate::distribution::Distribution2D;
 use crate::film::Image;
 use crate::geometry::{uniform_sphere, unit_circle};
+use crate::params::{Default, Interval, Kind, Param, ParamError, Spec, Values};
 use crate::spectrum::{Illuminant, Rgb, SampledWavelengths, Spectrum};
+
+/// `type = "environment"`.
+pub const SPEC: Spec = Spec {
+    name: "environment",
+    meaning: "radiance from every direction at infinity: a uniform sky or an equirectangular map",
+    params: &[
+        Param {
+            name: "radiance",
+            kind: Kind::Colour(Interval::at_least(0.0)),
+            default: Default::Grey(1.0),
+            unit: "W/(m² sr)",
+            meaning: "the constant radiance L, or the scale of the map",
+        },
+        Param {
+            name: "map",
+            kind: Kind::File,
+            default: Default::Absent,
+            unit: "",
+            meaning: "linear radiance per texel, relative to the scene file; no negative or non-finite texel, not all black",
+        },
+    ],
+};
 
 /// An equirectangular radiance map with its sampling distribution.
 #[derive(Clone, Debug, PartialEq)]
@@ -114,6 +137,25 @@ pub struct EnvironmentLight {
 }
 
 impl EnvironmentLight {
+    /// The light of [`SPEC`]'s values; `load` reads an image file.
+    pub fn from_params(v: &Values, load: &super::LoadImage<'_>) -> Result<Self, ParamError> {
+        let map = match v.file("map") {
+            Some(path) => {
+                let image = load(path).map_err(|e| ParamError::new(&["map"], e))?;
+                let map = EnvironmentMap::new(&image)
+                    .map_err(|e| ParamError::new(&["map"], format!("{path}: {e}")))?;
+                Some(Arc::new(map))
+            }
+            None => None,
+        };
+        Ok(Self {
+            scale: v.colour("radiance")?,
+            map,
+            scene_radius: 0.0,
+            wavelengths: None,
+        })
+    }
+
     /// L arriving from direction `wi` (unit, pointing away from the scene).
     pub fn radiance(&self, wi: Vec3) -> Spectrum {
         let rgb = match &self.map {

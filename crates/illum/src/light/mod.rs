@@ -24,8 +24,96 @@ pub use spot::SpotLight;
 
 use glam::{Vec2, Vec3};
 
+use crate::film::Image;
 use crate::lanes::{Lane, V3};
+use crate::params::{Default, Kind, Param, ParamError, Spec, Values};
 use crate::spectrum::Spectrum;
+
+/// Reads the image file a light names (relative to the scene file).
+pub type LoadImage<'a> = dyn Fn(&str) -> Result<Image, String> + 'a;
+
+/// A light as a scene declares it: a source, or the ambient term.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Declared {
+    Source(Source),
+    Ambient(AmbientLight),
+}
+
+/// A light type's parameters and how the light is made of their values.
+pub struct LightSpec {
+    pub spec: &'static Spec,
+    pub build: fn(&Values, &LoadImage<'_>) -> Result<Declared, ParamError>,
+}
+
+/// Every light a `[[light]]` table declares, by its `type`. (Area lights
+/// are shapes with an emitting material.)
+pub const LIGHTS: &[LightSpec] = &[
+    LightSpec {
+        spec: &point::SPEC,
+        build: |v, _| Ok(Declared::Source(Source::Point(PointLight::from_params(v)?))),
+    },
+    LightSpec {
+        spec: &directional::SPEC,
+        build: |v, _| {
+            let light = DirectionalLight::from_params(v)?;
+            Ok(Declared::Source(Source::Directional(light)))
+        },
+    },
+    LightSpec {
+        spec: &spot::SPEC,
+        build: |v, _| Ok(Declared::Source(Source::Spot(SpotLight::from_params(v)?))),
+    },
+    LightSpec {
+        spec: &environment::SPEC,
+        build: |v, load| {
+            let light = EnvironmentLight::from_params(v, load)?;
+            Ok(Declared::Source(Source::Environment(light)))
+        },
+    },
+    LightSpec {
+        spec: &ambient::SPEC,
+        build: |v, _| Ok(Declared::Ambient(AmbientLight::from_params(v)?)),
+    },
+];
+
+/// The names of [`LIGHTS`].
+pub const LIGHT_TYPES: &[&str] = &{
+    let mut names = [""; LIGHTS.len()];
+    let mut i = 0;
+    while i < LIGHTS.len() {
+        names[i] = LIGHTS[i].spec.name;
+        i += 1;
+    }
+    names
+};
+
+/// The light type called `name`.
+pub fn light_spec(name: &str) -> Option<&'static LightSpec> {
+    LIGHTS.iter().find(|l| l.spec.name == name)
+}
+
+/// A light's `position`.
+const POSITION: Param = Param {
+    name: "position",
+    kind: Kind::Vector,
+    default: Default::Required,
+    unit: "m",
+    meaning: "where the light is",
+};
+
+/// The vector parameter `name`.
+fn vector(v: &Values, name: &'static str) -> Result<Vec3, ParamError> {
+    let missing = || ParamError::new(&[], format!("{name}: no value"));
+    let v = v.vector(name).ok_or_else(missing)?;
+    Ok(Vec3::from(v.map(|x| x as f32)))
+}
+
+/// The vector parameter `name`, normalized; it must not be zero.
+fn unit(v: &Values, name: &'static str) -> Result<Vec3, ParamError> {
+    vector(v, name)?
+        .try_normalize()
+        .ok_or_else(|| ParamError::new(&[name], "must not be the zero vector"))
+}
 
 /// What a light delivers to a point.
 #[derive(Clone, Copy, Debug, PartialEq)]

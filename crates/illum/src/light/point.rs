@@ -7,11 +7,7 @@
 //! E = I / (k_c + k_l d + k_q d²) can replace the inverse-square law (off by
 //! default; k = (0, 0, 1) is the physical law).
 //!
-//! | parameter | meaning | unit | default |
-//! |---|---|---|---|
-//! | `position` | where the light is | m (scene unit) | required |
-//! | `intensity` I | radiant intensity per channel | W/sr | required |
-//! | `attenuation` (k_c, k_l, k_q) | empirical falloff | 1, 1/m, 1/m² | none (1/d²) |
+//! Parameters: [`SPEC`].
 
 use std::f32::consts::PI;
 
@@ -19,7 +15,31 @@ use glam::{Vec2, Vec3};
 
 use super::{Light, LightSample, towards};
 use crate::lanes::{Lane, V3};
+use crate::params::{Default, Interval, Kind, Param, ParamError, Spec, Values};
 use crate::spectrum::Spectrum;
+
+/// `type = "point"`.
+pub const SPEC: Spec = Spec {
+    name: "point",
+    meaning: "an isotropic point source, E = I/d² (hard shadows)",
+    params: &[
+        super::POSITION,
+        Param {
+            name: "intensity",
+            kind: Kind::Colour(Interval::at_least(0.0)),
+            default: Default::Required,
+            unit: "W/sr",
+            meaning: "I, the radiant intensity per channel",
+        },
+        Param {
+            name: "attenuation",
+            kind: Kind::Triple(Interval::at_least(0.0)),
+            default: Default::Otherwise("E = I/d²"),
+            unit: "1, 1/m, 1/m²",
+            meaning: "[k_c, k_l, k_q]: the empirical falloff E = I/(k_c + k_l d + k_q d²), not all 0",
+        },
+    ],
+};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct PointLight {
@@ -31,6 +51,22 @@ pub struct PointLight {
 }
 
 impl PointLight {
+    /// The light of [`SPEC`]'s values.
+    pub fn from_params(v: &Values) -> Result<Self, ParamError> {
+        let attenuation = v.vector("attenuation").map(|k| k.map(|c| c as f32));
+        if attenuation.is_some_and(|k| k.iter().all(|&c| c == 0.0)) {
+            return Err(ParamError::new(
+                &["attenuation"],
+                "[k_c, k_l, k_q] must be at least 0 and not all 0",
+            ));
+        }
+        Ok(Self {
+            position: super::vector(v, "position")?,
+            intensity: v.colour("intensity")?,
+            attenuation,
+        })
+    }
+
     /// For lanes of points p: wi towards the light, the distance d and
     /// E/I = 1/d² (or 1/(k_c + k_l d + k_q d²)); E/I = 0 where p is at the
     /// light or the falloff is not positive.

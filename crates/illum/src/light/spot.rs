@@ -7,13 +7,7 @@
 //! inner one. Power Φ = 2π I ∫₀^θ_outer cos^n θ s(cos θ) sin θ dθ, by
 //! quadrature (for n = 0 and a hard edge, 2π I (1 − cos θ_outer)).
 //!
-//! | parameter | meaning | unit | default |
-//! |---|---|---|---|
-//! | `position` | where the light is | m | required |
-//! | `direction` | the axis (or `look_at`, a point on it) | – | required |
-//! | `intensity` I | intensity on the axis per channel | W/sr | required |
-//! | `exponent` n | Warn's falloff exponent | ≥ 0 | 0 |
-//! | `inner_angle`, `outer_angle` | edge of the cone, 0 < inner ≤ outer < 90 | degrees | 20, 30 |
+//! Parameters: [`SPEC`].
 
 use std::f32::consts::TAU;
 
@@ -21,7 +15,59 @@ use glam::{Vec2, Vec3};
 
 use super::{Light, LightSample, towards};
 use crate::lanes::{Lane, V3};
+use crate::params::{Default, Interval, Kind, Param, ParamError, Spec, Values};
 use crate::spectrum::Spectrum;
+
+/// `type = "spot"`.
+pub const SPEC: Spec = Spec {
+    name: "spot",
+    meaning: "the course's Strahler: I(θ) = I cosⁿθ (Warn), with a smooth edge between two cones",
+    params: &[
+        super::POSITION,
+        Param {
+            name: "direction",
+            kind: Kind::Vector,
+            default: Default::Otherwise("give look_at"),
+            unit: "",
+            meaning: "the axis, any non-zero length (or `look_at`, a point on it; one of the two)",
+        },
+        Param {
+            name: "look_at",
+            kind: Kind::Vector,
+            default: Default::Otherwise("give direction"),
+            unit: "m",
+            meaning: "a point on the axis, not the position (or `direction`)",
+        },
+        Param {
+            name: "intensity",
+            kind: Kind::Colour(Interval::at_least(0.0)),
+            default: Default::Required,
+            unit: "W/sr",
+            meaning: "I on the axis per channel",
+        },
+        Param {
+            name: "exponent",
+            kind: Kind::Number(Interval::closed(0.0, 1e4)),
+            default: Default::Number(0.0),
+            unit: "",
+            meaning: "n, Warn's falloff exponent",
+        },
+        Param {
+            name: "inner_angle",
+            kind: Kind::Number(Interval::open(0.0, 90.0)),
+            default: Default::Number(20.0),
+            unit: "degrees",
+            meaning: "full intensity inside this cone",
+        },
+        Param {
+            name: "outer_angle",
+            kind: Kind::Number(Interval::open(0.0, 90.0)),
+            default: Default::Number(30.0),
+            unit: "degrees",
+            meaning: "no light outside this cone, ≥ inner_angle (between the two, smoothstep in cos θ)",
+        },
+    ],
+};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct SpotLight {
@@ -39,6 +85,44 @@ pub struct SpotLight {
 }
 
 impl SpotLight {
+    /// The light of [`SPEC`]'s values.
+    pub fn from_params(v: &Values) -> Result<Self, ParamError> {
+        let position = super::vector(v, "position")?;
+        let direction = match (v.has("direction"), v.vector("look_at")) {
+            (true, None) => super::unit(v, "direction")?,
+            (false, Some(l)) => (Vec3::from(l.map(|c| c as f32)) - position)
+                .try_normalize()
+                .ok_or_else(|| ParamError::new(&["look_at"], "must differ from position"))?,
+            (true, Some(_)) => {
+                return Err(ParamError::new(
+                    &["look_at"],
+                    "give direction or look_at, not both",
+                ));
+            }
+            (false, None) => {
+                return Err(ParamError::new(
+                    &["direction"],
+                    "missing required field (or look_at)",
+                ));
+            }
+        };
+        let (inner, outer) = (v.number("inner_angle")?, v.number("outer_angle")?);
+        if inner > outer {
+            return Err(ParamError::new(
+                &["inner_angle", "outer_angle"],
+                format!("inner_angle ({inner}°) must not exceed outer_angle ({outer}°)"),
+            ));
+        }
+        Ok(Self {
+            position,
+            direction,
+            intensity: v.colour("intensity")?,
+            exponent: v.number("exponent")?,
+            cos_inner: inner.to_radians().cos(),
+            cos_outer: outer.to_radians().cos(),
+        })
+    }
+
     /// I(θ) / I on the axis, for lanes of cos θ.
     #[inline(always)]
     pub fn profile<L: Lane>(&self, cos: L) -> L {

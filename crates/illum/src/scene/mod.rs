@@ -8,11 +8,12 @@ mod obj;
 mod parse;
 mod reader;
 mod settings;
+mod values;
 
 use std::path::Path;
 
 pub use camera::{Camera, MAX_PIXELS, MAX_SIDE, check_resolution};
-pub use material::MODELS;
+pub use material::MATERIAL;
 pub use obj::{load_obj, parse_obj};
 pub use settings::{
     Interpolation, MAX_LIGHT_SAMPLES, MAX_SPP, RasterSettings, RenderSettings, RendererKind,

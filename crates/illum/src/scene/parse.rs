@@ -3,7 +3,6 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::str::FromStr;
-use std::sync::Arc;
 
 use glam::Vec3;
 use strum::VariantNames;
@@ -12,17 +11,14 @@ use super::ReadFile;
 use super::doc::{self, Value};
 use super::obj::parse_obj;
 use super::reader::{Field, Source, Table};
+use super::values::{locate, read};
 use super::{
     Camera, Geometry, MAX_LIGHT_SAMPLES, MAX_SPP, Object, RenderSettings, RendererKind, Scene,
 };
 use crate::error::Result;
 use crate::film::decode_image;
 use crate::geometry::{Disk, Mesh, Sphere, Transform};
-use crate::light::{
-    AmbientLight, DirectionalLight, EnvironmentLight, EnvironmentMap, PointLight,
-    Source as LightSource, SpotLight,
-};
-use crate::spectrum::Spectrum;
+use crate::light::{AmbientLight, Declared, LIGHT_TYPES, Source as LightSource, light_spec};
 
 pub(super) fn parse(text: &str, file: &Path, read_file: ReadFile) -> Result<Scene> {
     let src = Source { file, text };
@@ -60,7 +56,7 @@ pub(super) fn parse(text: &str, file: &Path, read_file: ReadFile) -> Result<Scen
     let mut environment = None;
     for t in list(&top, "light")? {
         match light(&t, read_file)? {
-            Light::Source(l) => {
+            Declared::Source(l) => {
                 if matches!(l, LightSource::Environment(_)) {
                     if environment.is_some() {
                         return Err(t
@@ -71,7 +67,7 @@ pub(super) fn parse(text: &str, file: &Path, read_file: ReadFile) -> Result<Scen
                 }
                 lights.push(l)
             }
-            Light::Ambient(a) => ambient.intensity += a.intensity,
+            Declared::Ambient(a) => ambient.intensity += a.intensity,
         }
     }
     let mut objects = Vec::new();
@@ -249,142 +245,26 @@ fn named<T: FromStr + VariantNames>(f: &Field, what: &str) -> Result<T> {
     })
 }
 
-enum Light {
-    Source(LightSource),
-    Ambient(AmbientLight),
-}
-
-fn light(t: &Table, read_file: ReadFile) -> Result<Light> {
+/// A `[[light]]` table, read by its type's spec ([`crate::light::LIGHTS`]).
+fn light(t: &Table, read_file: ReadFile) -> Result<Declared> {
     let kind = t.require("type")?;
-    let light = match kind.str()? {
-        "point" => {
-            t.only(&["type", "position", "intensity", "attenuation"])?;
-            let position = t.require("position")?.vec3()?;
-            let intensity = t.require("intensity")?.color(None)?;
-            let attenuation = match t.get("attenuation") {
-                Some(f) => {
-                    let k = f.numbers::<3>()?;
-                    if k.iter().any(|&c| c < 0.0) || k.iter().all(|&c| c == 0.0) {
-                        return Err(f.error("[k_c, k_l, k_q] must be at least 0 and not all 0"));
-                    }
-                    Some(k)
-                }
-                None => None,
-            };
-            Light::Source(LightSource::Point(PointLight {
-                position,
-                intensity,
-                attenuation,
-            }))
-        }
-        "directional" => {
-            t.only(&["type", "direction", "irradiance"])?;
-            let direction = unit(&t.require("direction")?)?;
-            let irradiance = t.require("irradiance")?.color(None)?;
-            Light::Source(LightSource::Directional(DirectionalLight {
-                direction,
-                irradiance,
-            }))
-        }
-        "spot" => {
-            t.only(&[
-                "type",
-                "position",
-                "direction",
-                "look_at",
-                "intensity",
-                "exponent",
-                "inner_angle",
-                "outer_angle",
-            ])?;
-            let position = t.require("position")?.vec3()?;
-            let direction = match (t.get("direction"), t.get("look_at")) {
-                (Some(d), None) => unit(&d)?,
-                (None, Some(l)) => (l.vec3()? - position)
-                    .try_normalize()
-                    .ok_or_else(|| l.error("must differ from position"))?,
-                (Some(_), Some(l)) => return Err(l.error("give direction or look_at, not both")),
-                (None, None) => {
-                    return Err(t.src.error(
-                        t.span.clone(),
-                        &format!("{}.direction", t.path),
-                        "missing required field (or look_at)",
-                    ));
-                }
-            };
-            let intensity = t.require("intensity")?.color(None)?;
-            let exponent = match t.get("exponent") {
-                Some(f) => f.number_where(
-                    |n| (0.0..=1e4).contains(&n),
-                    "the exponent must be in [0, 1e4]",
-                )?,
-                None => 0.0,
-            };
-            let angle = |key: &str, default: f32| -> Result<f32> {
-                match t.get(key) {
-                    Some(f) => f.number_where(
-                        |a| a > 0.0 && a < 90.0,
-                        "the angle must be in (0, 90) degrees",
-                    ),
-                    None => Ok(default),
-                }
-            };
-            let (inner, outer) = (angle("inner_angle", 20.0)?, angle("outer_angle", 30.0)?);
-            if inner > outer {
-                let f = t
-                    .get("inner_angle")
-                    .or_else(|| t.get("outer_angle"))
-                    .expect("one was given");
-                return Err(f.error(format!(
-                    "inner_angle ({inner}°) must not exceed outer_angle ({outer}°)"
-                )));
-            }
-            Light::Source(LightSource::Spot(SpotLight {
-                position,
-                direction,
-                intensity,
-                exponent,
-                cos_inner: inner.to_radians().cos(),
-                cos_outer: outer.to_radians().cos(),
-            }))
-        }
-        "environment" => {
-            t.only(&["type", "radiance", "map"])?;
-            let scale = match t.get("radiance") {
-                Some(f) => f.color(None)?,
-                None => Spectrum::WHITE,
-            };
-            let map = match t.get("map") {
-                Some(f) => {
-                    let rel = Path::new(f.str()?);
-                    let image = read_file(rel)
-                        .and_then(|bytes| decode_image(&bytes, rel))
-                        .map_err(|e| f.error(e))?;
-                    let map = EnvironmentMap::new(&image)
-                        .map_err(|e| f.error(format!("{}: {e}", rel.display())))?;
-                    Some(Arc::new(map))
-                }
-                None => None,
-            };
-            Light::Source(LightSource::Environment(EnvironmentLight {
-                scale,
-                map,
-                scene_radius: 0.0,
-                wavelengths: None,
-            }))
-        }
-        "ambient" => {
-            t.only(&["type", "intensity"])?;
-            let intensity = t.require("intensity")?.color(None)?;
-            Light::Ambient(AmbientLight { intensity })
-        }
-        other => {
-            return Err(kind.error(format!(
-                "unknown light type `{other}`; expected one of: point, directional, spot, environment, ambient"
-            )));
-        }
+    let name = kind.str()?;
+    let spec = light_spec(name).ok_or_else(|| {
+        kind.error(format!(
+            "unknown light type `{name}`; expected one of: {}",
+            LIGHT_TYPES.join(", ")
+        ))
+    })?;
+    let keys: Vec<&str> = std::iter::once("type")
+        .chain(spec.spec.params.iter().map(|p| p.name))
+        .collect();
+    t.only(&keys)?;
+    let values = read(t, spec.spec)?;
+    let load = |rel: &str| {
+        let rel = Path::new(rel);
+        read_file(rel).and_then(|bytes| decode_image(&bytes, rel))
     };
-    Ok(light)
+    (spec.build)(&values, &load).map_err(|e| locate(t, e))
 }
 
 /// A non-zero vector, normalized.
