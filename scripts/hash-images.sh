@@ -23,7 +23,7 @@ trap 'rm -rf "$out"' EXIT
 hash_render() {
   local label=$1
   shift
-  local img="$out/img.${EXT:-pfm}"
+  local img="$out/img.pfm"
   rm -f "$img"
   if "$ILLUM" render "$@" --spp "$SPP" -o "$img" > /dev/null 2> "$out/err"; then
     echo "$(sha256sum < "$img" | cut -c1-16) $label"
@@ -53,7 +53,16 @@ for scene in "${scenes[@]}"; do
 done
 
 # A part of an image, and two threads against one.
-EXT=exr hash_render "cornell-box path tile 1/3 (exr)" scenes/cornell-box.toml --tile 1/3
+# (An EXR file's bytes vary from run to run with the same pixels, so the
+# three parts are merged into a PFM.)
+for i in 0 1 2; do
+  "$ILLUM" render scenes/cornell-box.toml --tile $i/3 --spp "$SPP" -o "$out/part$i.exr" > /dev/null 2>&1
+done
+if "$ILLUM" merge -o "$out/merged.pfm" "$out"/part{0,1,2}.exr > /dev/null 2>&1; then
+  echo "$(sha256sum < "$out/merged.pfm" | cut -c1-16) cornell-box path tiles 0-2/3 merged"
+else
+  echo "error cornell-box path tiles 0-2/3 merged"
+fi
 hash_render "models direct threads 1" scenes/models.toml --threads 1
 hash_render "models direct threads 2" scenes/models.toml --threads 2
 

@@ -48,7 +48,12 @@ impl RayBox {
     }
 
     /// Entry distances of the ray into the child boxes (0 inside), and the
-    /// children hit before t_max as bits.
+    /// children hit before t_max as bits. (A build with AVX2 tests the
+    /// boxes with [`RayBox::hits_avx2`] and this only against it.)
+    #[cfg_attr(
+        all(target_arch = "x86_64", target_feature = "avx2", not(test)),
+        allow(dead_code)
+    )]
     #[inline(always)]
     fn hits(&self, n: &Node, t_max: f32) -> ([f32; WIDTH], u32) {
         let mut t0 = [0.0f32; WIDTH];
@@ -70,8 +75,9 @@ impl RayBox {
 
     /// [`RayBox::hits`] in AVX registers, the same operations in the same
     /// order: max(a, t0) and min(b, t1) return their second operand when the
-    /// first is NaN, as the comparisons above do.
-    #[cfg(target_arch = "x86_64")]
+    /// first is NaN, as the comparisons above do. (In builds with AVX2, as
+    /// the default x86-64-v3 build.)
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
     #[target_feature(enable = "avx2")]
     #[inline]
     fn hits_avx2(&self, n: &Node, t_max: f32) -> ([f32; WIDTH], u32) {
@@ -109,7 +115,7 @@ impl RayBox {
 /// every ray and loaded from there at every node, and the pointers to the
 /// scalars would take six general registers (docs/benchmarks.md, "The box
 /// test's broadcasts").
-#[cfg(target_arch = "x86_64")]
+#[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
 #[target_feature(enable = "avx")]
 #[inline]
 fn broadcast(rb: &RayBox) -> [[std::arch::x86_64::__m256; 3]; 2] {
@@ -183,46 +189,31 @@ impl<T: Copy> Stack<T> {
     }
 }
 
+/// The test of a node's eight boxes: in AVX registers where the build has
+/// AVX2 (the default x86-64-v3 build), else in portable code; the same bits.
+#[inline(always)]
+fn node_test(rb: &RayBox, n: &Node, t_max: f32) -> ([f32; WIDTH], u32) {
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    // SAFETY: the build enables AVX2 (the cfg above), so the processor
+    // that runs it has AVX2.
+    return unsafe { rb.hits_avx2(n, t_max) };
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "avx2")))]
+    rb.hits(n, t_max)
+}
+
 impl Bvh {
     /// The closest hit with 0 < t < t_max (not testing the triangle the ray
     /// leaves, `ray.from`).
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the processor has AVX2, checked above.
-            return unsafe { self.intersect_wide(ray, t_max) };
-        }
-        self.intersect_in(ray, t_max, RayBox::hits)
+        self.intersect_in(ray, t_max, node_test)
     }
 
     /// Whether anything lies on the ray with 0 < t < t_max (shadow rays;
     /// not testing the triangle the ray leaves, `ray.from`).
     #[inline]
     pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the processor has AVX2, checked above.
-            return unsafe { self.occluded_wide(ray, t_max) };
-        }
-        self.occluded_in(ray, t_max, RayBox::hits)
-    }
-
-    /// [`Bvh::intersect`] compiled for AVX2: the eight boxes of a node in
-    /// one register (the same bits: no fused or approximate instructions).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    #[inline]
-    fn intersect_wide(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
-        self.intersect_in(ray, t_max, |rb, n, t| rb.hits_avx2(n, t))
-    }
-
-    /// [`Bvh::occluded`] compiled for AVX2.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    #[inline]
-    fn occluded_wide(&self, ray: &Ray, t_max: f32) -> bool {
-        self.occluded_in(ray, t_max, |rb, n, t| rb.hits_avx2(n, t))
+        self.occluded_in(ray, t_max, node_test)
     }
 
     /// The closest-hit traversal with `hits` as the node test.
@@ -328,11 +319,9 @@ mod tests {
     use glam::Vec3;
 
     #[test]
-    fn the_avx2_and_baseline_traversals_give_the_same_hits() {
-        #[cfg(target_arch = "x86_64")]
-        if !std::arch::is_x86_feature_detected!("avx2") {
-            return; // nothing to compare with
-        }
+    fn the_node_test_of_the_build_and_the_portable_one_give_the_same_hits() {
+        // `intersect` and `occluded` test the boxes in AVX registers in a
+        // build with AVX2; the portable test must find the same hits.
         let mut rng = Rng::new(5);
         let prims: Vec<Primitive> = (0..2000)
             .map(|i| {

@@ -333,40 +333,6 @@ impl<'a> Rasterizer<'a> {
         background: F::Pixel,
         format: &F,
     ) {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the processor has AVX2, checked above.
-            return unsafe { self.resolve_wide(raster, scratch, rows, tile, background, format) };
-        }
-        self.resolve_in(raster, scratch, rows, tile, background, format)
-    }
-
-    /// [`Rasterizer::resolve`] compiled for AVX2: the interpolation in
-    /// eight lanes (the same bits: no fused or approximate instructions).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    fn resolve_wide<F: PixelFormat>(
-        &self,
-        raster: &tile::TileRaster,
-        scratch: &mut Scratch,
-        rows: &mut [F::Pixel],
-        tile: ([u32; 2], [u32; 2]),
-        background: F::Pixel,
-        format: &F,
-    ) {
-        self.resolve_in(raster, scratch, rows, tile, background, format)
-    }
-
-    #[inline(always)]
-    fn resolve_in<F: PixelFormat>(
-        &self,
-        raster: &tile::TileRaster,
-        scratch: &mut Scratch,
-        rows: &mut [F::Pixel],
-        tile: ([u32; 2], [u32; 2]),
-        background: F::Pixel,
-        format: &F,
-    ) {
         match (self.settings.shading, self.samples.len()) {
             (ShadingMode::Phong, 1) => {
                 self.resolve_rows(raster, scratch, rows, tile, background, format)

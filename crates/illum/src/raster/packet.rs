@@ -159,40 +159,12 @@ impl<'a> Packets<'a> {
         debug_assert!(
             out[0].len().is_multiple_of(WIDTH) && out.iter().all(|a| a.len() == out[0].len())
         );
-        dispatch(self, material, p, n, out)
+        arrays(self, material, p, n, out)
     }
-}
-
-/// [`arrays`] compiled for the widest vectors the processor has (the
-/// whole loop, so that the lanes stay in wide registers).
-fn dispatch(
-    packets: &Packets,
-    material: u32,
-    p: [&[f32]; 3],
-    n: [&[f32]; 3],
-    out: [&mut [f32]; 3],
-) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        #[target_feature(enable = "avx2")]
-        fn wide(
-            packets: &Packets,
-            material: u32,
-            p: [&[f32]; 3],
-            n: [&[f32]; 3],
-            out: [&mut [f32]; 3],
-        ) {
-            arrays(packets, material, p, n, out)
-        }
-        // SAFETY: the processor has AVX2, checked above.
-        return unsafe { wide(packets, material, p, n, out) };
-    }
-    arrays(packets, material, p, n, out)
 }
 
 /// [`radiance`] over arrays, eight points at a time, with the material's
 /// model chosen once (so that the loop holds that model's formula only).
-#[inline(always)]
 fn arrays(packets: &Packets, material: u32, p: [&[f32]; 3], n: [&[f32]; 3], out: [&mut [f32]; 3]) {
     match &packets.materials[material as usize].model {
         Model::Lambert(f) => over(packets, material, p, n, out, f),
@@ -315,10 +287,9 @@ mod tests {
     use crate::test_support::{Rng, scene};
 
     #[test]
-    fn the_wide_and_the_baseline_instructions_give_the_same_bits() {
-        // `dispatch` runs the AVX2 build where the processor has it; the
-        // lanes use no fused or approximate instructions, so it must agree
-        // with the baseline build bit for bit.
+    fn the_arrays_get_the_bits_of_the_lanes_formula() {
+        // `arrays` cuts the points into lanes and picks the model once; each
+        // group of eight must get what `radiance` gives for it.
         let s = scene(
             "[camera]\neye = [0, 1, 3]\nlook_at = [0, 0, 0]\nresolution = [8, 8]\n\
              [[material]]\nname = \"m\"\nmodel = \"phong\"\nexponent = 17.5\n\
@@ -336,7 +307,7 @@ mod tests {
             let (p, n) = ([a(0), a(1), a(2)], [a(3), a(4), a(5)]);
             let mut l = [[0.0; WIDTH]; 3];
             let [r, g, b] = &mut l;
-            dispatch(&packets, 0, p, n, [r, g, b]);
+            arrays(&packets, 0, p, n, [r, g, b]);
             let lanes = |a: [&[f32]; 3]| V3::from(a.map(F8::load));
             let Model::Phong(model) = &s.materials[0].model else {
                 panic!("a Phong material")

@@ -106,29 +106,14 @@ impl Projection {
     }
 
     /// [`Projection::vertex`] of every world point of `positions` (its
-    /// clip coordinates), into `out`, in parallel chunks, compiled for AVX2
-    /// where the processor has it (the same bits).
+    /// clip coordinates), into `out`, in parallel chunks.
     pub fn vertices(&self, positions: &[Vec3], out: &mut Vec<ScreenVertex>) {
         // Every element is written below: resized, not cleared.
         out.resize(positions.len(), ScreenVertex::default());
         const CHUNK: usize = 8192;
         out.par_chunks_mut(CHUNK)
             .zip(positions.par_chunks(CHUNK))
-            .for_each(|(out, positions)| {
-                #[cfg(target_arch = "x86_64")]
-                if std::arch::is_x86_feature_detected!("avx2") {
-                    // SAFETY: the processor has AVX2, checked above.
-                    return unsafe { self.vertices_wide(positions, out) };
-                }
-                self.vertices_in(positions, out)
-            });
-    }
-
-    /// [`Projection::vertices_in`] compiled for AVX2.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    fn vertices_wide(&self, positions: &[Vec3], out: &mut [ScreenVertex]) {
-        self.vertices_in(positions, out)
+            .for_each(|(out, positions)| self.vertices_in(positions, out));
     }
 
     /// One chunk of [`Projection::vertices`].

@@ -166,11 +166,6 @@ impl TileRaster {
         let Some(pixels) = self.candidates(t, x0, y0) else {
             return;
         };
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the processor has AVX2, checked above.
-            return unsafe { self.draw_wide(t, paint, pixels) };
-        }
         self.draw_in(t, paint, pixels)
     }
 
@@ -190,17 +185,9 @@ impl TileRaster {
         })
     }
 
-    /// [`TileRaster::draw_in`] compiled for AVX2: the depth test of a row in
-    /// eight lanes (the same bits: no fused or approximate instructions).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    /// The drawing of `t` in its `pixels` of the tile (not inlined: the
+    /// test in [`TileRaster::draw`] is, and rejects most triangles).
     #[inline(never)]
-    fn draw_wide(&mut self, t: &ScreenTriangle, paint: Paint, pixels: Pixels) {
-        self.draw_in(t, paint, pixels)
-    }
-
-    /// The drawing of `t` in its `pixels` of the tile.
-    #[inline(always)]
     fn draw_in(&mut self, t: &ScreenTriangle, paint: Paint, pixels: Pixels) {
         let Pixels {
             x: [px0, px1],
@@ -531,11 +518,7 @@ fn span(w: [i64; 3], step: [i64; 3], width: usize) -> Option<(usize, usize)> {
 
 #[cfg(test)]
 mod tests {
-    use glam::Vec3;
-
     use super::*;
-    use crate::raster::setup::{Projection, setup};
-    use crate::scene::Camera;
     use crate::test_support::Rng;
 
     #[test]
@@ -646,43 +629,5 @@ mod tests {
         }
         // Both paths met samples exactly on edges.
         assert!(checked[0] > 50 && checked[1] > 50, "{checked:?}");
-    }
-
-    #[test]
-    fn the_wide_and_the_baseline_instructions_draw_the_same_bits() {
-        // `draw` runs the AVX2 build where the processor has it; it must
-        // agree with the baseline build (`draw` without `draw_wide`) bit
-        // for bit, depths and ids, for overlapping triangles of all sizes,
-        // with one and two samples.
-        let cam = Camera::new(Vec3::ZERO, -Vec3::Z, Vec3::Y, 90.0, 64, 64).unwrap();
-        let proj = Projection::new(&cam, 1e-3);
-        let mut rng = Rng::new(3);
-        let (mut tris, mut table) = (Vec::new(), Vec::new());
-        for id in 0..400 {
-            let centre = rng.vec3(-1.0, 1.0) - 3.0 * Vec3::Z;
-            let size = if id % 4 == 0 { 1.0 } else { 0.1 };
-            let p = [0; 3].map(|_| centre + size * rng.vec3(-1.0, 1.0));
-            let clip = p.map(|v| proj.clip(v));
-            let vertices = clip.map(|c| proj.vertex(c));
-            setup(&proj, vertices, || clip, id, false, &mut tris, &mut table);
-        }
-        assert!(tris.len() > 300);
-        for offsets in [vec![(128, 128)], vec![(64, 64), (192, 192)]] {
-            let mut wide = TileRaster::new(64, &offsets);
-            let mut baseline = TileRaster::new(64, &offsets);
-            wide.clear(64, 64, true);
-            baseline.clear(64, 64, true);
-            for (i, t) in tris.iter().enumerate() {
-                wide.draw(t, Paint::Id(i as TriangleId), 0, 0);
-                if let Some(pixels) = baseline.candidates(t, 0, 0) {
-                    baseline.draw_in(t, Paint::Id(i as TriangleId), pixels);
-                }
-            }
-            let covered = wide.seen.iter().filter(|&&s| s != NONE).count();
-            assert!(covered > 1000, "{covered} samples covered");
-            assert_eq!(wide.seen, baseline.seen);
-            let bits = |r: TileRaster| r.depths().iter().map(|d| d.to_bits()).collect::<Vec<_>>();
-            assert_eq!(bits(wide), bits(baseline));
-        }
     }
 }
