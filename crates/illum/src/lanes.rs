@@ -36,10 +36,21 @@ pub trait Lane:
     fn sqrt(self) -> Self;
     /// x^m for x ≥ 0 (0^m = 0 for m > 0, x^0 = 1).
     fn pow(self, m: f32) -> Self;
+    fn abs(self) -> Self;
     /// self > other, per lane.
     fn gt(self, other: Self) -> Self::Mask;
+    /// self ≤ other, per lane.
+    fn le(self, other: Self) -> Self::Mask;
+    /// self = other, per lane.
+    fn eq(self, other: Self) -> Self::Mask;
+    /// Neither NaN nor ±∞, per lane.
+    fn is_finite(self) -> Self::Mask;
     /// Both conditions, per lane.
     fn and(a: Self::Mask, b: Self::Mask) -> Self::Mask;
+    /// Either condition, per lane.
+    fn or(a: Self::Mask, b: Self::Mask) -> Self::Mask;
+    /// The opposite condition, per lane.
+    fn not(a: Self::Mask) -> Self::Mask;
     /// `a` where the mask holds, else `b`.
     fn select(mask: Self::Mask, a: Self, b: Self) -> Self;
 }
@@ -68,12 +79,36 @@ impl Lane for f32 {
         self.powf(m)
     }
     #[inline(always)]
+    fn abs(self) -> Self {
+        f32::abs(self)
+    }
+    #[inline(always)]
     fn gt(self, other: Self) -> bool {
         self > other
     }
     #[inline(always)]
+    fn le(self, other: Self) -> bool {
+        self <= other
+    }
+    #[inline(always)]
+    fn eq(self, other: Self) -> bool {
+        self == other
+    }
+    #[inline(always)]
+    fn is_finite(self) -> bool {
+        f32::is_finite(self)
+    }
+    #[inline(always)]
     fn and(a: bool, b: bool) -> bool {
         a & b
+    }
+    #[inline(always)]
+    fn or(a: bool, b: bool) -> bool {
+        a | b
+    }
+    #[inline(always)]
+    fn not(a: bool) -> bool {
+        !a
     }
     #[inline(always)]
     fn select(mask: bool, a: Self, b: Self) -> Self {
@@ -82,7 +117,7 @@ impl Lane for f32 {
 }
 
 /// Eight f32 lanes.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[repr(C, align(32))]
 pub struct F8(pub [f32; 8]);
 
@@ -125,6 +160,22 @@ impl F8 {
             *v = f(*v, b);
         }
         Self(r)
+    }
+
+    /// −1 where `f` holds for the lanes of self and o, else 0.
+    #[inline(always)]
+    fn compare(self, o: Self, f: impl Fn(f32, f32) -> bool) -> M8 {
+        let mut r = [0; WIDTH];
+        for (i, v) in r.iter_mut().enumerate() {
+            *v = -(f(self.0[i], o.0[i]) as i32);
+        }
+        r
+    }
+
+    /// Whether the condition holds in lane i.
+    #[inline(always)]
+    pub fn lane(mask: M8, i: usize) -> bool {
+        mask[i] != 0
     }
 }
 
@@ -275,12 +326,24 @@ impl Lane for F8 {
         }
     }
     #[inline(always)]
+    fn abs(self) -> Self {
+        self.map(f32::abs)
+    }
+    #[inline(always)]
     fn gt(self, o: Self) -> M8 {
-        let mut r = [0; WIDTH];
-        for (i, v) in r.iter_mut().enumerate() {
-            *v = -((self.0[i] > o.0[i]) as i32);
-        }
-        r
+        self.compare(o, |a, b| a > b)
+    }
+    #[inline(always)]
+    fn le(self, o: Self) -> M8 {
+        self.compare(o, |a, b| a <= b)
+    }
+    #[inline(always)]
+    fn eq(self, o: Self) -> M8 {
+        self.compare(o, |a, b| a == b)
+    }
+    #[inline(always)]
+    fn is_finite(self) -> M8 {
+        self.compare(self, |a, _| a.is_finite())
     }
     #[inline(always)]
     fn and(a: M8, b: M8) -> M8 {
@@ -289,6 +352,18 @@ impl Lane for F8 {
             *v &= b;
         }
         r
+    }
+    #[inline(always)]
+    fn or(a: M8, b: M8) -> M8 {
+        let mut r = a;
+        for (v, b) in r.iter_mut().zip(b) {
+            *v |= b;
+        }
+        r
+    }
+    #[inline(always)]
+    fn not(a: M8) -> M8 {
+        a.map(|v| !v)
     }
     #[inline(always)]
     fn select(mask: M8, a: Self, b: Self) -> Self {
@@ -349,7 +424,7 @@ pub fn pow(x: f32, m: f32) -> f32 {
 }
 
 /// A 3-vector of lanes (for one lane, a [`Vec3`] in other clothes).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct V3<L> {
     pub x: L,
     pub y: L,
@@ -377,6 +452,31 @@ impl<L: Lane> V3<L> {
             x: self.x * s,
             y: self.y * s,
             z: self.z * s,
+        }
+    }
+}
+
+/// Each component divided by `s`.
+impl<L: Lane> Div<L> for V3<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn div(self, s: L) -> Self {
+        Self {
+            x: self.x / s,
+            y: self.y / s,
+            z: self.z / s,
+        }
+    }
+}
+
+impl<L: Lane> Add for V3<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        Self {
+            x: self.x + o.x,
+            y: self.y + o.y,
+            z: self.z + o.z,
         }
     }
 }
@@ -427,6 +527,18 @@ impl<L> From<[L; 3]> for V3<L> {
 }
 
 impl V3<F8> {
+    /// Lane i.
+    #[inline(always)]
+    pub fn lane(&self, i: usize) -> Vec3 {
+        Vec3::new(self.x.0[i], self.y.0[i], self.z.0[i])
+    }
+
+    /// Sets lane i.
+    #[inline(always)]
+    pub fn set_lane(&mut self, i: usize, v: Vec3) {
+        (self.x.0[i], self.y.0[i], self.z.0[i]) = (v.x, v.y, v.z);
+    }
+
     /// Lane i from `f(i)`.
     #[inline(always)]
     pub fn from_fn(f: impl Fn(usize) -> Vec3) -> Self {

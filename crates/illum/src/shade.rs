@@ -13,6 +13,7 @@ use glam::{Vec2, Vec3};
 
 use crate::brdf::{Brdf, Model};
 use crate::geometry::{Frame, Ray, offset_ray_origin};
+use crate::lanes::Lane;
 use crate::light::{AmbientLight, EnvironmentLight, Light, LightSample, Reached, Source};
 use crate::sampling::PixelSampler;
 use crate::scene::{Interaction, Material, Scene};
@@ -250,7 +251,8 @@ fn light_term(
     visible: impl FnOnce() -> bool,
 ) -> Spectrum {
     let cos = surface.ns.dot(ls.wi);
-    if cos <= 0.0 || surface.ng.dot(ls.wi) <= 0.0 || ls.value.is_black() {
+    let value = [ls.value.r, ls.value.g, ls.value.b];
+    if !arrives(cos, surface.ng.dot(ls.wi), value) {
         return Spectrum::BLACK;
     }
     let wi_local = surface.frame.to_local(ls.wi);
@@ -266,7 +268,45 @@ fn light_term(
     if !visible() {
         return Spectrum::BLACK;
     }
-    f * ls.value * (cos * w / (ls.pdf * count as f32))
+    let channels = |s: Spectrum| [s.r, s.g, s.b];
+    let [r, g, b] = sample_term(
+        channels(f),
+        channels(ls.value),
+        cos,
+        w,
+        ls.pdf,
+        count as f32,
+    );
+    Spectrum::new(r, g, b)
+}
+
+/// Whether a light sample arriving along wi can add anything: from above
+/// the shading and the geometric surface (cos θ = N·wi > 0, N_g·wi > 0)
+/// with a value that is not black. (The negation of the ways to fail, so
+/// that a NaN decides as in [`light_term`].) For any lanes.
+#[inline(always)]
+pub fn arrives<L: Lane>(cos: L, cos_g: L, value: [L; 3]) -> L::Mask {
+    let zero = L::splat(0.0);
+    L::not(L::or(L::or(cos.le(zero), cos_g.le(zero)), black(value)))
+}
+
+/// Whether all three channels are 0, for any lanes.
+#[inline(always)]
+pub fn black<L: Lane>(c: [L; 3]) -> L::Mask {
+    let zero = L::splat(0.0);
+    L::and(L::and(c[0].eq(zero), c[1].eq(zero)), c[2].eq(zero))
+}
+
+/// One light sample's term f_r · value · cos θ · w / (pdf · count) per
+/// channel (w: its multiple-importance weight), for any lanes.
+#[inline(always)]
+pub fn sample_term<L: Lane>(f: [L; 3], value: [L; 3], cos: L, w: L, pdf: L, count: f32) -> [L; 3] {
+    let k = cos * w / (pdf * L::splat(count));
+    [
+        f[0] * value[0] * k,
+        f[1] * value[1] * k,
+        f[2] * value[2] * k,
+    ]
 }
 
 /// The BRDF-sampling half of the MIS estimate: n directions drawn from f_r,
@@ -330,11 +370,12 @@ pub fn environment<'a>(
 }
 
 /// The power heuristic with β = 2 for one sample of each strategy:
-/// w_a = p_a² / (p_a² + p_b²).
-pub fn power_heuristic(pdf_a: f32, pdf_b: f32) -> f32 {
+/// w_a = p_a² / (p_a² + p_b²) (1 where p_a = ∞, 0 where both are 0), for
+/// any lanes.
+#[inline(always)]
+pub fn power_heuristic<L: Lane>(pdf_a: L, pdf_b: L) -> L {
     let (a, b) = (pdf_a * pdf_a, pdf_b * pdf_b);
-    if a.is_infinite() {
-        return 1.0;
-    }
-    if a + b == 0.0 { 0.0 } else { a / (a + b) }
+    let (zero, one) = (L::splat(0.0), L::splat(1.0));
+    let w = L::select((a + b).eq(zero), zero, a / (a + b));
+    L::select(a.eq(L::splat(f32::INFINITY)), one, w)
 }

@@ -15,7 +15,7 @@ use std::f32::consts::FRAC_1_PI;
 
 use glam::{Vec2, Vec3};
 
-use super::lobe::{cosine_hemisphere, cosine_hemisphere_pdf};
+use super::lobe::{cosine_hemisphere, cosine_pdf};
 use super::{Brdf, BrdfSample};
 use crate::lanes::Lane;
 use crate::params::{Default, Interval, Kind, Param, ParamError, Spec, Values};
@@ -51,11 +51,25 @@ impl Lambert {
     /// f_r = ρ/π per channel where N·L > 0 and N·V > 0, for any lanes.
     #[inline(always)]
     pub fn eval_cosines<L: Lane>(&self, cos_i: L, cos_o: L) -> [L; 3] {
+        let rho = self.reflectance;
+        Self::eval_lanes([rho.r, rho.g, rho.b].map(L::splat), cos_i, cos_o)
+    }
+
+    /// [`Lambert::eval_cosines`] with a reflectance ρ per lane (lanes of
+    /// different Lambert surfaces).
+    #[inline(always)]
+    pub fn eval_lanes<L: Lane>(rho: [L; 3], cos_i: L, cos_o: L) -> [L; 3] {
         let zero = L::splat(0.0);
         let up = L::and(cos_i.gt(zero), cos_o.gt(zero));
-        let f = |rho: f32| L::select(up, L::splat(rho * FRAC_1_PI), zero);
-        let rho = self.reflectance;
-        [f(rho.r), f(rho.g), f(rho.b)]
+        rho.map(|rho| L::select(up, rho * L::splat(FRAC_1_PI), zero))
+    }
+
+    /// The density of the cosine-weighted sampling, cos θ_i / π, where
+    /// N·V > 0 (else 0), for any lanes.
+    #[inline(always)]
+    pub fn pdf_cosines<L: Lane>(cos_i: L, cos_o: L) -> L {
+        let zero = L::splat(0.0);
+        L::select(cos_o.le(zero), zero, cosine_pdf(cos_i))
     }
 }
 
@@ -74,11 +88,7 @@ impl Brdf for Lambert {
     }
 
     fn pdf(&self, wo: Vec3, wi: Vec3) -> f32 {
-        if wo.z <= 0.0 {
-            0.0
-        } else {
-            cosine_hemisphere_pdf(wi)
-        }
+        Self::pdf_cosines(wi.z, wo.z)
     }
 
     fn is_delta(&self) -> bool {

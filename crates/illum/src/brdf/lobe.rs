@@ -11,6 +11,7 @@ use std::f32::consts::{FRAC_1_PI, TAU};
 use glam::{Vec2, Vec3};
 
 use crate::geometry::{Frame, unit_circle};
+use crate::lanes::Lane;
 
 /// R: `w` mirrored about the normal N = z.
 pub fn reflect(w: Vec3) -> Vec3 {
@@ -31,7 +32,14 @@ pub fn cosine_hemisphere(u: Vec2) -> Vec3 {
 
 /// The density of [`cosine_hemisphere`].
 pub fn cosine_hemisphere_pdf(w: Vec3) -> f32 {
-    w.z.max(0.0) * FRAC_1_PI
+    cosine_pdf(w.z)
+}
+
+/// The density of [`cosine_hemisphere`] at a direction of cos θ, for any
+/// lanes: max(cos θ, 0) / π.
+#[inline(always)]
+pub fn cosine_pdf<L: Lane>(cos_theta: L) -> L {
+    cos_theta.max(L::splat(0.0)) * L::splat(FRAC_1_PI)
 }
 
 /// A direction with density (n + 1)/(2π) ⟨axis·ω⟩ⁿ about the unit `axis`.

@@ -20,7 +20,8 @@ use glam::{Vec2, Vec3};
 use super::{Light, LightSample, Reached};
 use crate::distribution::Distribution1D;
 use crate::geometry::{Disk, Frame, Sphere, uniform_sphere, unit_circle};
-use crate::radiometry::solid_angle_density_from_area;
+use crate::lanes::{Lane, V3};
+use crate::radiometry::{solid_angle_density_from_area, solid_angle_jacobian};
 use crate::spectrum::Spectrum;
 
 /// The shape of an area light, in world space.
@@ -86,6 +87,46 @@ struct AreaPoint {
     pdf_area: f32,
 }
 
+/// The point of the triangle (p0, p0 + e1, p0 + e2) (`[p0, e1, e2]`) at
+/// the barycentrics (1 − √u, √u (1 − v), √u v): uniform on the triangle
+/// for uniform (u, v). For any lanes.
+#[inline(always)]
+pub fn triangle_point<L: Lane>([p0, e1, e2]: [V3<L>; 3], u: L, v: L) -> V3<L> {
+    let s = u.sqrt();
+    let (a, b) = (s * (L::splat(1.0) - v), s * v);
+    p0 + e1.scale(a) + e2.scale(b)
+}
+
+/// What a shaded point p sees of a point y on an area light (unit normal
+/// n): the unit direction wi towards y, the distance and the Jacobian
+/// r² / |cos θ'| from area to solid angle; valid where y's front side
+/// (−wi · n > 0: the light is one-sided) faces p and the Jacobian is
+/// finite. For any lanes.
+#[inline(always)]
+pub fn towards_point<L: Lane>(y: V3<L>, n: V3<L>, p: V3<L>) -> Seen<L> {
+    let to = y - p;
+    let d2 = to.dot(to);
+    let distance = d2.sqrt();
+    let wi = to / distance;
+    let cos_light = -wi.dot(n);
+    let (jacobian, finite) = solid_angle_jacobian(cos_light, d2);
+    Seen {
+        wi,
+        distance,
+        jacobian,
+        valid: L::and(cos_light.gt(L::splat(0.0)), finite),
+    }
+}
+
+/// [`towards_point`]'s answer.
+#[derive(Clone, Copy, Debug)]
+pub struct Seen<L: Lane> {
+    pub wi: V3<L>,
+    pub distance: L,
+    pub jacobian: L,
+    pub valid: L::Mask,
+}
+
 impl AreaLight {
     /// y drawn uniformly by area.
     fn sample_area(&self, u: Vec2) -> AreaPoint {
@@ -99,10 +140,9 @@ impl AreaLight {
                 // Pick a triangle with u.x, then reuse what is left of u.x.
                 let (i, _, ux) = by_area.sample_discrete(u.x);
                 let [p0, p1, p2] = triangles[i];
-                // Uniform on the triangle: barycentrics (1 − √u, √u (1 − v), √u v).
-                let s = ux.sqrt();
+                let edges = [p0, p1 - p0, p2 - p0].map(V3::from);
                 AreaPoint {
-                    y: p0 + s * (1.0 - u.y) * (p1 - p0) + s * u.y * (p2 - p0),
+                    y: triangle_point(edges, ux, u.y).into(),
                     n: normals[i],
                     pdf_area: 1.0 / area,
                 }
@@ -163,21 +203,12 @@ impl Light for AreaLight {
             return self.sample_cone(s, p, u);
         }
         let a = self.sample_area(u);
-        let to = a.y - p;
-        let d2 = to.length_squared();
-        let distance = d2.sqrt();
-        let wi = to / distance;
-        // One-sided: only the front (−wi · n > 0) emits.
-        let cos_light = -wi.dot(a.n);
-        if cos_light <= 0.0 || cos_light.is_nan() {
-            return None;
-        }
-        let jacobian = solid_angle_density_from_area(cos_light, d2)?;
-        Some(LightSample {
-            wi,
-            distance,
+        let seen = towards_point(a.y.into(), a.n.into(), p.into());
+        seen.valid.then(|| LightSample {
+            wi: seen.wi.into(),
+            distance: seen.distance,
             value: self.radiance,
-            pdf: a.pdf_area * jacobian,
+            pdf: a.pdf_area * seen.jacobian,
         })
     }
 

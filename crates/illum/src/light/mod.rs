@@ -16,7 +16,7 @@ mod point;
 mod spot;
 
 pub use ambient::AmbientLight;
-pub use area::{AreaLight, Emitter};
+pub use area::{AreaLight, Emitter, Seen, towards_point, triangle_point};
 pub use directional::DirectionalLight;
 pub use environment::{EnvironmentLight, EnvironmentMap, direction_to_uv, uv_to_direction};
 pub use point::PointLight;

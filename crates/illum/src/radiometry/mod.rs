@@ -35,7 +35,7 @@ mod spherical;
 pub use angle::{FULL_SPHERE, HEMISPHERE, planar_angle, solid_angle};
 pub use spherical::{
     area_to_solid_angle, differential_solid_angle, from_cartesian, solid_angle_density_from_area,
-    to_cartesian,
+    solid_angle_jacobian, to_cartesian,
 };
 
 use std::f64::consts::PI;

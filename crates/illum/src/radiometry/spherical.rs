@@ -8,6 +8,8 @@
 
 use glam::DVec3;
 
+use crate::lanes::Lane;
+
 /// (x, y, z) \[m\] of the point (r \[m\], θ \[rad\], φ \[rad\]):
 /// x = r cos φ sin θ, y = r sin φ sin θ, z = r cos θ.
 ///
@@ -53,8 +55,17 @@ pub fn area_to_solid_angle(d_area: f64, cos_theta: f64, distance_squared: f64) -
 /// edge-on, p_ω = ∞), r² = 0 (y is x) or non-finite input. A renderer
 /// skips such a sample; it contributes nothing.
 pub fn solid_angle_density_from_area(cos_theta: f32, distance_squared: f32) -> Option<f32> {
+    let (jacobian, finite) = solid_angle_jacobian(cos_theta, distance_squared);
+    finite.then_some(jacobian)
+}
+
+/// [`solid_angle_density_from_area`] for any lanes: r² / |cos θ'| and
+/// where it is finite.
+#[inline(always)]
+pub fn solid_angle_jacobian<L: Lane>(cos_theta: L, distance_squared: L) -> (L, L::Mask) {
     let jacobian = distance_squared / cos_theta.abs();
-    (distance_squared > 0.0 && jacobian.is_finite()).then_some(jacobian)
+    let finite = L::and(distance_squared.gt(L::splat(0.0)), jacobian.is_finite());
+    (jacobian, finite)
 }
 
 #[cfg(test)]

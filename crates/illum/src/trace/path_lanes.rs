@@ -4,9 +4,12 @@
 //! arithmetic of the vertex — the shading frame, each light sample's term
 //! f_r L cos θ w / p (and for an area light of triangles the sample
 //! itself), the cosine-weighted BRDF sample and the throughput β — runs in
-//! eight-lane loops, one path per lane, which the compiler turns into
-//! vector instructions (calling the scalar formulas, `Frame::from_normal`,
-//! `cosine_hemisphere`, lane by lane where they exist). Everything else is
+//! eight lanes ([`F8`], [`V3`]), one path per lane, with the formulas the
+//! scalar code runs on one lane: the area light's [`triangle_point`] and
+//! [`towards_point`], the local model's [`arrives`], [`power_heuristic`]
+//! and [`sample_term`], Lambert's [`Lambert::eval_lanes`] and
+//! [`Lambert::pdf_cosines`] (and the scalar formulas `Frame::from_normal`,
+//! `cosine_hemisphere` lane by lane). Everything else is
 //! done one path at a time: the rays and hit records, the emission found
 //! and the vertices of other materials by the path tracer's own steps
 //! (`path::arrive`, `path::scatter`), the samples of other lights by the
@@ -14,7 +17,6 @@
 //! next camera sample at once, and a path at another material goes on to
 //! its next vertex, so that the lanes come to the loops full.
 
-use std::f32::consts::FRAC_1_PI;
 use std::hint::select_unpredictable;
 
 use glam::{Vec2, Vec3};
@@ -23,40 +25,12 @@ use super::path::{self, arrive, scatter, survives_roulette};
 use crate::brdf::lobe::{cosine_hemisphere, cosine_hemisphere_pdf};
 use crate::brdf::{Lambert, Model};
 use crate::geometry::{Frame, Ray, TriangleRef, offset_ray_origin};
-use crate::light::{AreaLight, Emitter, Light, Source};
+use crate::lanes::{F8, Lane, M8, V3, WIDTH as N};
+use crate::light::{AreaLight, Emitter, Light, Source, towards_point, triangle_point};
 use crate::sampling::PixelSampler;
 use crate::scene::{Interaction, Scene};
-use crate::shade::{RayCount, SHADOW_END, Shading, power_heuristic};
+use crate::shade::{RayCount, SHADOW_END, Shading, arrives, black, power_heuristic, sample_term};
 use crate::spectrum::Spectrum;
-
-/// Paths in flight.
-const N: usize = 8;
-
-type Lanes = [f32; N];
-
-/// Vectors in lanes.
-#[derive(Clone, Copy, Default)]
-struct V3 {
-    x: Lanes,
-    y: Lanes,
-    z: Lanes,
-}
-
-impl V3 {
-    fn set(&mut self, i: usize, v: Vec3) {
-        (self.x[i], self.y[i], self.z[i]) = (v.x, v.y, v.z);
-    }
-
-    fn get(&self, i: usize) -> Vec3 {
-        Vec3::new(self.x[i], self.y[i], self.z[i])
-    }
-}
-
-/// a · b in lane i, in glam's order.
-#[inline(always)]
-fn dot(a: &V3, b: &V3, i: usize) -> f32 {
-    a.x[i] * b.x[i] + a.y[i] * b.y[i] + a.z[i] * b.z[i]
-}
 
 /// Whether the lanes help: when some material is Lambert. Without one every
 /// vertex scatters one by one and the lanes add only their bookkeeping
@@ -80,7 +54,7 @@ fn in_lanes(light: &Source) -> bool {
 
 /// A path in flight in one lane: its camera sample, its state and the
 /// number of its next segment.
-struct Lane {
+struct PathLane {
     job: usize,
     path: path::Path,
     sampler: PixelSampler,
@@ -91,19 +65,19 @@ struct Lane {
 #[derive(Default)]
 struct Vertices {
     live: [bool; N],
-    p: V3,
+    p: V3<F8>,
     /// Normals turned towards the viewer (as `shade::Surface`).
-    ng: V3,
-    ns: V3,
-    wo: V3,
+    ng: V3<F8>,
+    ns: V3<F8>,
+    wo: V3<F8>,
     /// The bound on the error of p.
-    p_error: V3,
+    p_error: V3<F8>,
     /// Where rays leave the vertex.
-    origin: V3,
+    origin: V3<F8>,
     /// The triangle the vertex is on, which its rays need not test.
     from: [TriangleRef; N],
-    /// The Lambert reflectance ρ / π per channel.
-    f: [Lanes; 3],
+    /// The Lambert reflectance ρ per channel.
+    rho: [F8; 3],
 }
 
 /// Renders camera samples `0..jobs` (`start(job)` gives a sample's camera
@@ -122,7 +96,7 @@ pub fn render_jobs(
         (0..jobs).for_each(|job| done(job, Spectrum::BLACK));
         return;
     }
-    let mut lanes: [Option<Lane>; N] = std::array::from_fn(|_| None);
+    let mut lanes: [Option<PathLane>; N] = std::array::from_fn(|_| None);
     // The camera samples not yet taken, in order.
     let mut samples = (0..jobs).map(|job| {
         let (ray, sampler) = start(job);
@@ -172,7 +146,7 @@ pub fn render_jobs(
 }
 
 /// Hands in lane `slot`'s radiance and frees it.
-fn finish(slot: &mut Option<Lane>, done: &mut impl FnMut(usize, Spectrum)) {
+fn finish(slot: &mut Option<PathLane>, done: &mut impl FnMut(usize, Spectrum)) {
     let lane = slot.take().expect("a live lane");
     done(lane.job, lane.path.l);
 }
@@ -182,7 +156,7 @@ fn finish(slot: &mut Option<Lane>, done: &mut impl FnMut(usize, Spectrum)) {
 fn arrive_all(
     scene: &Scene,
     shading: &Shading,
-    lanes: &mut [Option<Lane>; N],
+    lanes: &mut [Option<PathLane>; N],
     samples: &mut impl Iterator<Item = (usize, Ray, PixelSampler)>,
     done: &mut impl FnMut(usize, Spectrum),
     rays: &mut RayCount,
@@ -199,21 +173,21 @@ fn arrive_all(
         let (ng, ns) = select_unpredictable(behind, (-it.ng, -it.ns), (it.ng, it.ns));
         let rho = lambert.reflectance;
         v.live[i] = true;
-        v.p.set(i, it.p);
-        v.ng.set(i, ng);
-        v.ns.set(i, ns);
-        v.wo.set(i, wo);
-        v.p_error.set(i, it.p_error);
+        v.p.set_lane(i, it.p);
+        v.ng.set_lane(i, ng);
+        v.ns.set_lane(i, ns);
+        v.wo.set_lane(i, wo);
+        v.p_error.set_lane(i, it.p_error);
         v.from[i] = it.triangle;
         for (c, rho) in [rho.r, rho.g, rho.b].into_iter().enumerate() {
-            v.f[c][i] = rho * FRAC_1_PI;
+            v.rho[c].0[i] = rho;
         }
     }
     // In a loop of its own, so that it runs in vector lanes (idle lanes
     // hold zeros or the finite values of their last vertex).
     for i in 0..N {
-        let o = offset_ray_origin(v.p.get(i), v.p_error.get(i), v.ng.get(i));
-        v.origin.set(i, o);
+        let o = offset_ray_origin(v.p.lane(i), v.p_error.lane(i), v.ng.lane(i));
+        v.origin.set_lane(i, o);
     }
 }
 
@@ -226,7 +200,7 @@ fn arrive_all(
 fn advance<'a>(
     scene: &Scene,
     shading: &'a Shading,
-    slot: &mut Option<Lane>,
+    slot: &mut Option<PathLane>,
     samples: &mut impl Iterator<Item = (usize, Ray, PixelSampler)>,
     done: &mut impl FnMut(usize, Spectrum),
     rays: &mut RayCount,
@@ -236,7 +210,7 @@ fn advance<'a>(
             Some(lane) => lane,
             None => {
                 let (job, ray, sampler) = samples.next()?;
-                slot.insert(Lane {
+                slot.insert(PathLane {
                     job,
                     path: path::Path::new(ray),
                     sampler,
@@ -265,35 +239,35 @@ fn advance<'a>(
 /// Each lane's shading frame (`Frame::from_normal` of ns: s, t, ns) and
 /// the z component of wo in it, cos θ_o (all a Lambert vertex needs of wo).
 struct Frames {
-    s: V3,
-    t: V3,
-    wo_z: Lanes,
+    s: V3<F8>,
+    t: V3<F8>,
+    wo_z: F8,
 }
 
 fn frames(v: &Vertices) -> Frames {
-    let mut f = Frames {
-        s: V3::default(),
-        t: V3::default(),
-        wo_z: [0.0; N],
-    };
+    let (mut s, mut t) = (V3::default(), V3::default());
     for i in 0..N {
-        let frame = Frame::from_normal(v.ns.get(i));
-        f.s.set(i, frame.s);
-        f.t.set(i, frame.t);
-        f.wo_z[i] = dot(&v.wo, &v.ns, i);
+        let frame = Frame::from_normal(v.ns.lane(i));
+        s.set_lane(i, frame.s);
+        t.set_lane(i, frame.t);
     }
-    f
+    Frames {
+        s,
+        t,
+        wo_z: v.wo.dot(v.ns),
+    }
 }
 
 /// One light sample at each live vertex: the direction wi, the distance to
 /// the light, the value L (or E) and its density, where the light gave one.
 #[derive(Default)]
 struct LightSamples {
-    sampled: [bool; N],
-    wi: V3,
-    distance: Lanes,
-    value: [Lanes; 3],
-    pdf: Lanes,
+    /// −1 in the lanes where the light gave a sample.
+    sampled: M8,
+    wi: V3<F8>,
+    distance: F8,
+    value: [F8; 3],
+    pdf: F8,
 }
 
 /// A sample of the area light of triangles `light` at each live vertex, as
@@ -303,7 +277,7 @@ struct LightSamples {
 fn triangle_samples(
     light: &AreaLight,
     v: &Vertices,
-    lanes: &mut [Option<Lane>; N],
+    lanes: &mut [Option<PathLane>; N],
 ) -> LightSamples {
     let Emitter::Triangles {
         triangles,
@@ -316,50 +290,35 @@ fn triangle_samples(
     };
     let (mut p0, mut e1, mut e2, mut n) =
         (V3::default(), V3::default(), V3::default(), V3::default());
-    let (mut ux, mut uy) = ([0.0; N], [0.0; N]);
-    for i in 0..N {
-        let (true, Some(lane)) = (v.live[i], &mut lanes[i]) else {
+    let (mut ux, mut uy) = (F8::default(), F8::default());
+    for (i, slot) in lanes.iter_mut().enumerate() {
+        let (true, Some(lane)) = (v.live[i], slot) else {
             continue;
         };
         let u: Vec2 = lane.sampler.stratified_2d(1).next().expect("one point");
         let (k, _, rest) = by_area.sample_discrete(u.x);
         let [a, b, c] = triangles[k];
-        p0.set(i, a);
-        e1.set(i, b - a);
-        e2.set(i, c - a);
-        n.set(i, normals[k]);
-        (ux[i], uy[i]) = (rest, u.y);
+        p0.set_lane(i, a);
+        e1.set_lane(i, b - a);
+        e2.set_lane(i, c - a);
+        n.set_lane(i, normals[k]);
+        (ux.0[i], uy.0[i]) = (rest, u.y);
     }
-    let pdf_area = 1.0 / area;
-    let mut s = LightSamples::default();
-    for i in 0..N {
-        // y uniform on the triangle, and wi, r, cos θ' towards it.
-        let sq = ux[i].sqrt();
-        let (a, b) = (sq * (1.0 - uy[i]), sq * uy[i]);
-        let to = [
-            p0.x[i] + a * e1.x[i] + b * e2.x[i] - v.p.x[i],
-            p0.y[i] + a * e1.y[i] + b * e2.y[i] - v.p.y[i],
-            p0.z[i] + a * e1.z[i] + b * e2.z[i] - v.p.z[i],
-        ];
-        let d2 = to[0] * to[0] + to[1] * to[1] + to[2] * to[2];
-        let d = d2.sqrt();
-        (s.wi.x[i], s.wi.y[i], s.wi.z[i]) = (to[0] / d, to[1] / d, to[2] / d);
-        s.distance[i] = d;
-        let cos_light = -dot(&s.wi, &n, i);
-        let jacobian = d2 / cos_light.abs();
-        s.pdf[i] = pdf_area * jacobian;
-        s.sampled[i] =
-            !(cos_light <= 0.0 || cos_light.is_nan()) & (d2 > 0.0) & jacobian.is_finite();
-    }
+    let seen = towards_point(triangle_point([p0, e1, e2], ux, uy), n, v.p);
     let value = light.radiance;
-    s.value = [[value.r; N], [value.g; N], [value.b; N]];
-    s
+    LightSamples {
+        sampled: seen.valid,
+        wi: seen.wi,
+        distance: seen.distance,
+        value: [value.r, value.g, value.b].map(F8::splat),
+        pdf: F8::splat(1.0 / area) * seen.jacobian,
+    }
 }
 
 /// A sample of any other light at each live vertex, drawn one lane at a
 /// time by the light itself (`Light::sample_li`, as `shade::direct_lighting`
 /// draws it).
-fn other_samples(light: &Source, v: &Vertices, lanes: &mut [Option<Lane>; N]) -> LightSamples {
+fn other_samples(light: &Source, v: &Vertices, lanes: &mut [Option<PathLane>; N]) -> LightSamples {
     let mut s = LightSamples::default();
     for (i, slot) in lanes.iter_mut().enumerate() {
         let (true, Some(lane)) = (v.live[i], slot) else {
@@ -370,12 +329,15 @@ fn other_samples(light: &Source, v: &Vertices, lanes: &mut [Option<Lane>; N]) ->
         } else {
             lane.sampler.stratified_2d(1).next().expect("one point")
         };
-        if let Some(ls) = light.sample_li(v.p.get(i), u) {
-            s.sampled[i] = true;
-            s.wi.set(i, ls.wi);
-            s.distance[i] = ls.distance;
-            (s.value[0][i], s.value[1][i], s.value[2][i]) = (ls.value.r, ls.value.g, ls.value.b);
-            s.pdf[i] = ls.pdf;
+        if let Some(ls) = light.sample_li(v.p.lane(i), u) {
+            s.sampled[i] = -1;
+            s.wi.set_lane(i, ls.wi);
+            s.distance.0[i] = ls.distance;
+            let value = [ls.value.r, ls.value.g, ls.value.b];
+            for (c, value) in value.into_iter().enumerate() {
+                s.value[c].0[i] = value;
+            }
+            s.pdf.0[i] = ls.pdf;
         }
     }
     s
@@ -394,45 +356,32 @@ fn add_terms(
     direct: &mut [Spectrum; N],
     rays: &mut RayCount,
 ) {
-    let (mut term, mut ok) = ([[0.0; N]; 3], [false; N]);
-    for i in 0..N {
-        let cos = dot(&v.ns, &s.wi, i);
-        let cos_g = dot(&v.ng, &s.wi, i);
-        // wi's z in the shading frame is the same cos θ (the same products
-        // in the same order).
-        let (wi_z, wo_z) = (cos, frame.wo_z[i]);
-        let up = (wi_z > 0.0) & (wo_z > 0.0);
-        let f = [0, 1, 2].map(|c| if up { v.f[c][i] } else { 0.0 });
-        // Lambert::pdf (the density depends on wi's z only).
-        let pdf_brdf = if wo_z <= 0.0 {
-            0.0
-        } else {
-            cosine_hemisphere_pdf(Vec3::new(0.0, 0.0, wi_z))
-        };
-        let w = if weighted {
-            power_heuristic(s.pdf[i], pdf_brdf)
-        } else {
-            1.0
-        };
-        let k = cos * w / (s.pdf[i] * 1.0);
-        let value = [0, 1, 2].map(|c| s.value[c][i]);
-        for c in 0..3 {
-            term[c][i] = f[c] * value[c] * k;
-        }
-        let black = |x: [f32; 3]| x[0] == 0.0 && x[1] == 0.0 && x[2] == 0.0;
-        ok[i] =
-            v.live[i] & s.sampled[i] & !(cos <= 0.0 || cos_g <= 0.0 || black(value)) & !black(f);
-    }
+    // wi's z in the shading frame is the same cos θ (the same products in
+    // the same order).
+    let cos = v.ns.dot(s.wi);
+    let (wi_z, wo_z) = (cos, frame.wo_z);
+    let f = Lambert::eval_lanes(v.rho, wi_z, wo_z);
+    let w = if weighted {
+        power_heuristic(s.pdf, Lambert::pdf_cosines(wi_z, wo_z))
+    } else {
+        F8::splat(1.0)
+    };
+    let term = sample_term(f, s.value, cos, w, s.pdf, 1.0);
+    let ok = F8::and(
+        F8::and(s.sampled, arrives(cos, v.ng.dot(s.wi), s.value)),
+        F8::not(black(f)),
+    );
     // The lanes that need a shadow ray, one after the other (a loop over
     // their bits: one branch per ray rather than one per lane).
-    let mut todo = (0..N).fold(0u32, |m, i| m | (ok[i] as u32) << i);
+    let ok = |i: usize| v.live[i] & F8::lane(ok, i);
+    let mut todo = (0..N).fold(0u32, |m, i| m | (ok(i) as u32) << i);
     while todo != 0 {
         let i = todo.trailing_zeros() as usize;
         todo &= todo - 1;
         rays.0 += 1;
-        let shadow = Ray::leaving(v.origin.get(i), s.wi.get(i), v.from[i]);
-        if !scene.occluded(&shadow, s.distance[i] * SHADOW_END) {
-            direct[i] += Spectrum::new(term[0][i], term[1][i], term[2][i]);
+        let shadow = Ray::leaving(v.origin.lane(i), s.wi.lane(i), v.from[i]);
+        if !scene.occluded(&shadow, s.distance.0[i] * SHADOW_END) {
+            direct[i] += Spectrum::new(term[0].0[i], term[1].0[i], term[2].0[i]);
         }
     }
 }
@@ -444,7 +393,7 @@ fn brdf_sample(
     scene: &Scene,
     v: &Vertices,
     frame: &Frames,
-    lanes: &mut [Option<Lane>; N],
+    lanes: &mut [Option<PathLane>; N],
     done: &mut impl FnMut(usize, Spectrum),
 ) {
     let mut u = [Vec2::ZERO; N];
@@ -453,46 +402,45 @@ fn brdf_sample(
             u[i] = lane.sampler.next_2d();
         }
     }
-    let mut next = V3::default();
-    let (mut pdf, mut scale, mut go) = ([0.0; N], [[0.0; N]; 3], [false; N]);
-    for i in 0..N {
-        let w = cosine_hemisphere(u[i]);
-        let (z, p) = (w.z, cosine_hemisphere_pdf(w));
-        let wo_z = frame.wo_z[i];
-        let up = (z > 0.0) & (wo_z > 0.0);
-        let f = [0, 1, 2].map(|c| if up { v.f[c][i] } else { 0.0 });
+    // The direction in the shading frame and its density, by the scalar
+    // formulas lane by lane; then to world space.
+    let (mut next, mut z, mut pdf) = (V3::default(), F8::default(), F8::default());
+    for (i, &u) in u.iter().enumerate() {
+        let w = cosine_hemisphere(u);
+        (z.0[i], pdf.0[i]) = (w.z, cosine_hemisphere_pdf(w));
         let to_world = Frame {
-            s: frame.s.get(i),
-            t: frame.t.get(i),
-            n: v.ns.get(i),
+            s: frame.s.lane(i),
+            t: frame.t.lane(i),
+            n: v.ns.lane(i),
         };
-        next.set(i, to_world.to_world(w));
-        let below = dot(&next, &v.ng, i) <= 0.0;
-        let k = z / p;
-        for c in 0..3 {
-            scale[c][i] = f[c] * k;
-        }
-        pdf[i] = p;
-        // (Conditions as the scalar code writes them, so that NaN decides alike.)
-        let wo_below = wo_z <= 0.0;
-        go[i] = v.live[i]
-            & !wo_below
-            & ((z > 0.0) & (p > 0.0))
-            & !(below || (f[0] == 0.0 && f[1] == 0.0 && f[2] == 0.0));
+        next.set_lane(i, to_world.to_world(w));
     }
+    let f = Lambert::eval_lanes(v.rho, z, frame.wo_z);
+    let k = z / pdf;
+    let scale = f.map(|f| f * k);
+    // (Conditions as the scalar code writes them, so that NaN decides alike.)
+    let zero = F8::splat(0.0);
+    let below = next.dot(v.ng).le(zero);
+    let go = F8::and(
+        F8::and(
+            F8::not(frame.wo_z.le(zero)),
+            F8::and(z.gt(zero), pdf.gt(zero)),
+        ),
+        F8::not(F8::or(below, black(f))),
+    );
     for (i, slot) in lanes.iter_mut().enumerate() {
         if !v.live[i] {
             continue;
         }
         let lane = slot.as_mut().expect("a live lane");
-        let goes_on = go[i] && {
+        let goes_on = F8::lane(go, i) && {
             let path = &mut lane.path;
-            path.beta *= Spectrum::new(scale[0][i], scale[1][i], scale[2][i]);
-            path.previous = Some((v.p.get(i), pdf[i]));
+            path.beta *= Spectrum::new(scale[0].0[i], scale[1].0[i], scale[2].0[i]);
+            path.previous = Some((v.p.lane(i), pdf.0[i]));
             survives_roulette(scene, path, lane.depth, &mut lane.sampler)
         };
         if goes_on {
-            lane.path.ray = Ray::leaving(v.origin.get(i), next.get(i), v.from[i]);
+            lane.path.ray = Ray::leaving(v.origin.lane(i), next.lane(i), v.from[i]);
             lane.depth += 1;
         } else {
             finish(slot, done);
