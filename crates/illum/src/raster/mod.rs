@@ -543,9 +543,9 @@ impl<'a> Rasterizer<'a> {
                     material: tags[i + k],
                 }
             };
-            let points: Vec<ShadePoint> = (0..count).map(point).collect();
+            let points: [ShadePoint; WIDTH] = std::array::from_fn(|k| point(k.min(count - 1)));
             let mut l = [Rgb::BLACK; WIDTH];
-            self.shade_points(&points, &mut l[..count]);
+            self.shade_points(&points[..count], &mut l[..count]);
             for (k, l) in l[..count].iter().enumerate() {
                 [r[i + k], gr[i + k], b[i + k]] = [l.r, l.g, l.b];
             }

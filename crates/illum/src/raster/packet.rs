@@ -128,19 +128,22 @@ impl<'a> Packets<'a> {
         self.lanes[material as usize]
     }
 
-    /// L_o of points of one supported material into `out`.
+    /// L_o of points of one supported material into `out`, eight at a
+    /// time (the lanes beyond the last point repeat it).
     pub fn shade(&self, points: &[ShadePoint], out: &mut [Rgb]) {
         debug_assert!(!points.is_empty() && out.len() == points.len());
-        // A multiple of eight, the lanes beyond the points repeating the last.
-        let len = points.len().next_multiple_of(WIDTH);
-        let lanes = SurfaceLanes::of(len, |i| points[i.min(points.len() - 1)]);
-        let [px, py, pz, nx, ny, nz] = lanes.arrays().map(|a| &a[..len]);
-        let mut l = vec![0.0; 3 * len];
-        let (r, gb) = l.split_at_mut(len);
-        let (g, b) = gb.split_at_mut(len);
-        self.shade_arrays(points[0].material, [px, py, pz], [nx, ny, nz], [r, g, b]);
-        for (i, o) in out.iter_mut().enumerate() {
-            *o = Rgb::new(r[i], g[i], b[i]);
+        let material = points[0].material;
+        for (points, out) in points.chunks(WIDTH).zip(out.chunks_mut(WIDTH)) {
+            let point = |i: usize| points[i.min(points.len() - 1)];
+            let (p, n) = (V3::from_fn(|i| point(i).p), V3::from_fn(|i| point(i).n));
+            let l = match &self.materials[material as usize].model {
+                Model::Lambert(f) => radiance(self, p, n, material, f),
+                Model::Phong(f) => radiance(self, p, n, material, f),
+                Model::Mirror(_) | Model::CookTorrance(_) => unsupported(),
+            };
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = Rgb::new(l[0].0[i], l[1].0[i], l[2].0[i]);
+            }
         }
     }
 
@@ -169,10 +172,12 @@ fn arrays(packets: &Packets, material: u32, p: [&[f32]; 3], n: [&[f32]; 3], out:
     match &packets.materials[material as usize].model {
         Model::Lambert(f) => over(packets, material, p, n, out, f),
         Model::Phong(f) => over(packets, material, p, n, out, f),
-        Model::Mirror(_) | Model::CookTorrance(_) => {
-            unreachable!("Packets::supports admits models with a cosine form only")
-        }
+        Model::Mirror(_) | Model::CookTorrance(_) => unsupported(),
     }
+}
+
+fn unsupported() -> ! {
+    unreachable!("Packets::supports admits models with a cosine form only")
 }
 
 /// A model with a form over lanes: f_r per channel from N·L, N·V and L·V.
