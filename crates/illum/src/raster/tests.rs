@@ -7,6 +7,7 @@ use glam::{Vec2, Vec3, Vec4};
 use super::setup::{Projection, ScreenTriangle, setup};
 use super::tile::{Paint, TileRaster};
 use super::*;
+use crate::raster::packet::ShadePoint;
 use crate::scene::Interpolation;
 use crate::test_support::scene;
 
