@@ -14,10 +14,11 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::Result;
+use base64::prelude::{BASE64_STANDARD, Engine as _};
 
 use crate::BadInput;
 use crate::args::{parse_choices, parse_names};
-use crate::plot::{base64, save_at, svg_open};
+use crate::plot::{save_at, svg_open};
 use illum::brdf::Brdf;
 use illum::scene::{self, RendererKind, Scene};
 use illum::spectrum::Rgb;
@@ -125,7 +126,7 @@ fn figure(w: u32, h: u32, panels: &[(String, Vec<u8>)]) -> String {
         let _ = writeln!(
             s,
             r#"<image x="{x}" y="{top}" width="{w}" height="{h}" style="image-rendering:pixelated" href="data:image/png;base64,{}"/>"#,
-            base64(png)
+            BASE64_STANDARD.encode(png)
         );
     }
     s.push_str("</svg>\n");

@@ -6,6 +6,7 @@ use std::fmt::Write;
 use std::path::Path;
 
 use anyhow::{Context, Result};
+use base64::prelude::{BASE64_STANDARD, Engine as _};
 
 use crate::BadInput;
 
@@ -407,25 +408,6 @@ fn ramp_rgb(t: f64) -> [u8; 3] {
     [0, 1, 2].map(|i| (a.1[i] + f * (b.1[i] - a.1[i])).round() as u8)
 }
 
-/// Standard base64 (RFC 4648) with padding.
-pub fn base64(bytes: &[u8]) -> String {
-    const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
-    for c in bytes.chunks(3) {
-        let n = (c[0] as u32) << 16
-            | (*c.get(1).unwrap_or(&0) as u32) << 8
-            | *c.get(2).unwrap_or(&0) as u32;
-        for k in 0..4 {
-            out.push(if k <= c.len() {
-                A[(n >> (18 - 6 * k) & 63) as usize] as char
-            } else {
-                '='
-            });
-        }
-    }
-    out
-}
-
 impl Heatmap {
     pub fn to_svg(&self) -> String {
         const PANEL: f64 = 260.0;
@@ -460,7 +442,7 @@ impl Heatmap {
             let _ = writeln!(
                 s,
                 r#"<image x="{x0}" y="{y0}" width="{PANEL}" height="{PANEL}" style="image-rendering:pixelated" href="data:image/png;base64,{}"/>"#,
-                base64(&png)
+                BASE64_STANDARD.encode(&png)
             );
             let _ = writeln!(
                 s,
@@ -549,15 +531,6 @@ mod tests {
             "{t:?}"
         );
         assert_eq!(ticks(-3.2, 1.5, true), vec![-3.0, -2.0, -1.0, 0.0, 1.0]);
-    }
-
-    #[test]
-    fn base64_matches_rfc_4648_examples() {
-        assert_eq!(base64(b""), "");
-        assert_eq!(base64(b"f"), "Zg==");
-        assert_eq!(base64(b"fo"), "Zm8=");
-        assert_eq!(base64(b"foo"), "Zm9v");
-        assert_eq!(base64(b"foobar"), "Zm9vYmFy");
     }
 
     #[test]
