@@ -46,7 +46,7 @@ const PARAMS: [Param; 10] = {
         },
         Param {
             name: "distribution",
-            kind: Kind::Choice(<super::Distribution as strum::VariantNames>::VARIANTS),
+            kind: Kind::Choice(<super::NormalDistribution as strum::VariantNames>::VARIANTS),
             default: Default::Choice("beckmann"),
             unit: "",
             meaning: "D, the facet-normal distribution",

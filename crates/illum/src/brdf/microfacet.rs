@@ -28,7 +28,7 @@ use glam::{Vec2, Vec3};
 /// The shape of the facet-normal distribution.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, strum::EnumString, strum::VariantNames)]
 #[strum(serialize_all = "kebab-case")]
-pub enum Distribution {
+pub enum NormalDistribution {
     Beckmann,
     Ggx,
 }
@@ -36,7 +36,7 @@ pub enum Distribution {
 /// A facet-normal distribution of RMS slope m.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Microfacet {
-    pub distribution: Distribution,
+    pub distribution: NormalDistribution,
     /// m, the RMS slope of the facets (> 0).
     pub roughness: f32,
 }
@@ -90,8 +90,8 @@ impl Microfacet {
             return 0.0;
         }
         match self.distribution {
-            Distribution::Beckmann => (-t2 / m2).exp() / (PI * m2 * c4),
-            Distribution::Ggx => {
+            NormalDistribution::Beckmann => (-t2 / m2).exp() / (PI * m2 * c4),
+            NormalDistribution::Ggx => {
                 let e = m2 + t2;
                 m2 / (PI * c4 * e * e)
             }
@@ -110,12 +110,12 @@ impl Microfacet {
         }
         let m = self.roughness as f64;
         match self.distribution {
-            Distribution::Beckmann => {
+            NormalDistribution::Beckmann => {
                 let a = 1.0 / (m * (t2 as f64).sqrt());
                 ((erf(a) - 1.0) * 0.5 + (-a * a).exp() / (2.0 * a * std::f64::consts::PI.sqrt()))
                     as f32
             }
-            Distribution::Ggx => (((1.0 + m * m * t2 as f64).sqrt() - 1.0) * 0.5) as f32,
+            NormalDistribution::Ggx => (((1.0 + m * m * t2 as f64).sqrt() - 1.0) * 0.5) as f32,
         }
     }
 
@@ -134,19 +134,19 @@ impl Microfacet {
 
     /// Draws a facet normal for the view direction `wo`: for Beckmann with
     /// density D(ω_m) cos θ_m; for GGX from the normals visible from `wo`
-    /// (Heitz, "Sampling the GGX Distribution of Visible Normals", JCGT
+    /// (Heitz, "Sampling the GGX NormalDistribution of Visible Normals", JCGT
     /// 2018), density G₁(wo) max(0, wo·ω_m) D(ω_m) / cos θ_o.
     pub fn sample_wm(&self, wo: Vec3, u: Vec2) -> Vec3 {
         let m = self.roughness;
         match self.distribution {
-            Distribution::Beckmann => {
+            NormalDistribution::Beckmann => {
                 let t2 = -m * m * (1.0 - u.x).ln();
                 let cos = 1.0 / (1.0 + t2).sqrt();
                 let sin = (1.0 - cos * cos).max(0.0).sqrt();
                 let phi = TAU * u.y;
                 Vec3::new(sin * phi.cos(), sin * phi.sin(), cos)
             }
-            Distribution::Ggx => {
+            NormalDistribution::Ggx => {
                 // Stretch the view into the configuration of unit roughness.
                 let vh = Vec3::new(m * wo.x, m * wo.y, wo.z).normalize();
                 let len2 = vh.x * vh.x + vh.y * vh.y;
@@ -171,8 +171,8 @@ impl Microfacet {
     /// The density [1/sr] of [`Microfacet::sample_wm`] for `wo`.
     pub fn pdf_wm(&self, wo: Vec3, wm: Vec3) -> f32 {
         match self.distribution {
-            Distribution::Beckmann => self.d(wm) * wm.z.max(0.0),
-            Distribution::Ggx => {
+            NormalDistribution::Beckmann => self.d(wm) * wm.z.max(0.0),
+            NormalDistribution::Ggx => {
                 if wo.z <= 0.0 {
                     return 0.0;
                 }
@@ -213,7 +213,7 @@ mod tests {
 
     #[test]
     fn normalized_distributions_project_to_unit_area() {
-        for distribution in [Distribution::Beckmann, Distribution::Ggx] {
+        for distribution in [NormalDistribution::Beckmann, NormalDistribution::Ggx] {
             for roughness in [0.1f32, 0.3, 0.7] {
                 let md = Microfacet {
                     distribution,
@@ -232,7 +232,7 @@ mod tests {
     #[test]
     fn the_course_beckmann_is_pi_over_4_times_the_normalized_one() {
         let md = Microfacet {
-            distribution: Distribution::Beckmann,
+            distribution: NormalDistribution::Beckmann,
             roughness: 0.3,
         };
         for deg in [0.0f32, 10.0, 30.0, 60.0] {
@@ -268,7 +268,7 @@ mod tests {
     #[test]
     fn smith_g1_obeys_the_visible_area_constraint() {
         // ∫ G₁(ω, ω_m) max(0, ω·ω_m) D(ω_m) dω_m = cos θ (Heitz 2014, eq. 2).
-        for distribution in [Distribution::Beckmann, Distribution::Ggx] {
+        for distribution in [NormalDistribution::Beckmann, NormalDistribution::Ggx] {
             for roughness in [0.2f32, 0.6] {
                 let md = Microfacet {
                     distribution,

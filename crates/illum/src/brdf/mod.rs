@@ -22,7 +22,7 @@ pub mod phong;
 pub use cook_torrance::CookTorrance;
 pub use fresnel::Fresnel;
 pub use lambert::Lambert;
-pub use microfacet::{Distribution, Microfacet};
+pub use microfacet::{Microfacet, NormalDistribution};
 pub use mirror::Mirror;
 pub use phong::Phong;
 

@@ -33,7 +33,7 @@ fn phong(form: Form, highlight: Highlight, exponent: f32) -> Model {
 }
 
 fn cook_torrance(
-    distribution: Distribution,
+    distribution: NormalDistribution,
     roughness: f32,
     shadowing: Shadowing,
     diffuse: f32,
@@ -68,7 +68,7 @@ fn physical_models() -> Vec<(String, Model)> {
             phong(Form::Normalized, Highlight::MirrorDirection, 50.0),
         ),
     ];
-    for d in [Distribution::Beckmann, Distribution::Ggx] {
+    for d in [NormalDistribution::Beckmann, NormalDistribution::Ggx] {
         for s in [Shadowing::Smith, Shadowing::VGroove] {
             for m in [0.05f32, 0.3, 0.8] {
                 v.push((
@@ -194,7 +194,7 @@ fn sampling_follows_the_pdf() {
             phong(Form::Normalized, Highlight::HalfVector, 80.0),
         ),
     ];
-    for d in [Distribution::Beckmann, Distribution::Ggx] {
+    for d in [NormalDistribution::Beckmann, NormalDistribution::Ggx] {
         for m in [0.15f32, 0.5] {
             models.push((
                 format!("cook-torrance {d:?} m={m}"),
@@ -220,8 +220,8 @@ fn pdf_integrates_to_the_fraction_of_samples_returned() {
         }),
         phong(Form::Normalized, Highlight::MirrorDirection, 20.0),
         phong(Form::Normalized, Highlight::HalfVector, 20.0),
-        cook_torrance(Distribution::Beckmann, 0.4, Shadowing::Smith, 0.0),
-        cook_torrance(Distribution::Ggx, 0.4, Shadowing::Smith, 0.5),
+        cook_torrance(NormalDistribution::Beckmann, 0.4, Shadowing::Smith, 0.0),
+        cook_torrance(NormalDistribution::Ggx, 0.4, Shadowing::Smith, 0.5),
     ];
     for (i, m) in models.iter().enumerate() {
         let wo = direction(1.1, 0.2);
@@ -290,7 +290,7 @@ fn cook_torrance_physical_form_is_the_course_formula_with_its_d() {
     let model = CookTorrance {
         diffuse: Spectrum::BLACK,
         microfacet: Microfacet {
-            distribution: Distribution::Beckmann,
+            distribution: NormalDistribution::Beckmann,
             roughness: m,
         },
         shadowing: Shadowing::VGroove,
@@ -350,51 +350,51 @@ fn cook_torrance_with_smith_g_agrees_with_mitsubas_rough_conductor() {
     // Beckmann Mitsuba uses Walter's rational approximation of G₁ (0.4%
     // per G₁), illum the exact erf form: agreement to 1%.
     #[allow(clippy::type_complexity)]
-    let cases: [(Distribution, [f32; 3], [f32; 3], [f32; 3]); 8] = [
+    let cases: [(NormalDistribution, [f32; 3], [f32; 3], [f32; 3]); 8] = [
         (
-            Distribution::Ggx,
+            NormalDistribution::Ggx,
             [-0.3, 0.2, 0.932738],
             [0.400019, -0.100005, 0.911034],
             [0.8759794, 0.5702768, 0.4699852],
         ),
         (
-            Distribution::Ggx,
+            NormalDistribution::Ggx,
             [0.5, 0.5, 0.707107],
             [-0.6, -0.3, 0.741620],
             [1.009357, 0.6578111, 0.5455818],
         ),
         (
-            Distribution::Ggx,
+            NormalDistribution::Ggx,
             [0.0, 0.0, 1.0],
             [0.8, 0.0, 0.6],
             [0.1478676, 0.09626488, 0.07937197],
         ),
         (
-            Distribution::Ggx,
+            NormalDistribution::Ggx,
             [-0.9, 0.1, 0.424264],
             [0.85, 0.05, 0.524404],
             [2.006280, 1.331630, 1.135065],
         ),
         (
-            Distribution::Beckmann,
+            NormalDistribution::Beckmann,
             [-0.3, 0.2, 0.932738],
             [0.400019, -0.100005, 0.911034],
             [0.9387480, 0.6111402, 0.5036621],
         ),
         (
-            Distribution::Beckmann,
+            NormalDistribution::Beckmann,
             [0.5, 0.5, 0.707107],
             [-0.6, -0.3, 0.741620],
             [1.289147, 0.8401538, 0.6968150],
         ),
         (
-            Distribution::Beckmann,
+            NormalDistribution::Beckmann,
             [0.0, 0.0, 1.0],
             [0.8, 0.0, 0.6],
             [0.1362655, 0.08871166, 0.07314420],
         ),
         (
-            Distribution::Beckmann,
+            NormalDistribution::Beckmann,
             [-0.9, 0.1, 0.424264],
             [0.85, 0.05, 0.524404],
             [2.915044, 1.934805, 1.649205],
@@ -405,7 +405,11 @@ fn cook_torrance_with_smith_g_agrees_with_mitsubas_rough_conductor() {
         let got = m
             .eval(Vec3::from(wi).normalize(), Vec3::from(wo).normalize())
             .to_array();
-        let tol = if d == Distribution::Ggx { 2e-4 } else { 1e-2 };
+        let tol = if d == NormalDistribution::Ggx {
+            2e-4
+        } else {
+            1e-2
+        };
         for c in 0..3 {
             assert!(
                 (got[c] - want[c]).abs() <= tol * want[c],

@@ -24,7 +24,7 @@ use crate::sampling::hash4;
 
 /// A Monte Carlo estimate and its standard error (same unit).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Estimate {
+pub struct MonteCarlo {
     pub value: f64,
     pub standard_error: f64,
 }
@@ -58,7 +58,7 @@ pub fn monte_carlo(
     radiance: impl Fn(f64, f64) -> f64,
     samples: usize,
     seed: u64,
-) -> Result<Estimate> {
+) -> Result<MonteCarlo> {
     if samples < 2 {
         return Err(Error::invalid(
             "samples",
@@ -78,7 +78,7 @@ pub fn monte_carlo(
         m2 += delta * (x - mean);
     }
     let n = samples as f64;
-    Ok(Estimate {
+    Ok(MonteCarlo {
         value: mean,
         standard_error: (m2 / ((n - 1.0) * n)).sqrt(),
     })

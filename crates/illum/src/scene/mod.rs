@@ -172,7 +172,7 @@ pub fn parse_material(snippet: &str, origin: &Path) -> Result<Material> {
         },
         e => e,
     };
-    let src = reader::Source {
+    let src = reader::SceneText {
         file: origin,
         text: &text,
     };

@@ -10,7 +10,7 @@ use strum::VariantNames;
 use super::ReadFile;
 use super::doc::{self, Value};
 use super::obj::parse_obj;
-use super::reader::{Field, Source, Table};
+use super::reader::{Field, SceneText, Table};
 use super::values::{locate, read};
 use super::{
     Camera, Geometry, MAX_LIGHT_SAMPLES, MAX_SPP, Object, RenderSettings, RendererKind, Scene,
@@ -21,7 +21,7 @@ use crate::geometry::{Disk, Mesh, Sphere, Transform};
 use crate::light::{AmbientLight, Declared, LIGHT_TYPES, Source as LightSource, light_spec};
 
 pub(super) fn parse(text: &str, file: &Path, read_file: ReadFile) -> Result<Scene> {
-    let src = Source { file, text };
+    let src = SceneText { file, text };
     let root = doc::parse(text).map_err(|e| {
         let span = e.span().unwrap_or(0..0);
         src.error(span, "(syntax)", e.message().trim_end().to_owned())

@@ -14,12 +14,12 @@ use crate::error::{Error, Result};
 use crate::spectrum::Rgb;
 
 /// The file being read: its name (for messages) and text (for line numbers).
-pub struct Source<'a> {
+pub struct SceneText<'a> {
     pub file: &'a Path,
     pub text: &'a str,
 }
 
-impl Source<'_> {
+impl SceneText<'_> {
     /// 1-based line and column (in characters) of a byte offset.
     pub fn line_column(&self, offset: usize) -> (usize, usize) {
         let before = &self.text[..offset.min(self.text.len())];
@@ -43,7 +43,7 @@ impl Source<'_> {
 /// A value at a key path.
 #[derive(Clone)]
 pub struct Field<'a> {
-    pub src: &'a Source<'a>,
+    pub src: &'a SceneText<'a>,
     pub path: String,
     pub value: &'a Spanned<Value>,
 }
@@ -191,7 +191,7 @@ impl<'a> Field<'a> {
 
 /// A table being read.
 pub struct Table<'a> {
-    pub src: &'a Source<'a>,
+    pub src: &'a SceneText<'a>,
     pub path: String,
     pub span: Range<usize>,
     entries: &'a [(Spanned<String>, Spanned<Value>)],
@@ -200,7 +200,7 @@ pub struct Table<'a> {
 
 impl<'a> Table<'a> {
     pub fn new(
-        src: &'a Source<'a>,
+        src: &'a SceneText<'a>,
         path: String,
         span: Range<usize>,
         entries: &'a [(Spanned<String>, Spanned<Value>)],
