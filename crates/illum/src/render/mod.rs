@@ -15,12 +15,8 @@ use std::time::{Duration, Instant};
 
 use crate::error::{Error, Result};
 use crate::film::{Film, Part};
-use crate::geometry::Ray;
-use crate::sampling::PixelSampler;
 use crate::scene::{RendererKind, Scene};
-use crate::shade::{RayCount, Shading};
-use crate::spectrum::Spectrum;
-use crate::trace::{direct, path, path_lanes};
+use crate::trace::path_lanes;
 
 /// What a render did.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -38,14 +34,13 @@ impl RenderStats {
     }
 }
 
-/// The radiance L of one camera ray, estimated by a ray tracer.
-pub type Radiance = fn(&Scene, &Shading, &Ray, &mut PixelSampler, &mut RayCount) -> Spectrum;
-
 /// The method a render runs, picked once from the scene's settings.
 #[derive(Clone, Copy)]
 pub enum Renderer {
-    /// Camera samples one after the other, each estimated by a ray tracer.
-    OneByOne(Radiance),
+    /// The direct renderer, camera sample after camera sample.
+    Direct,
+    /// The path tracer, camera sample after camera sample.
+    Path,
     /// The path tracer, eight camera samples at a time (the same bits as
     /// one by one; used where a Lambert surface lets the lanes help).
     PathInLanes,
@@ -58,9 +53,9 @@ impl Renderer {
     pub fn of(scene: &Scene) -> Self {
         let s = &scene.settings;
         match s.renderer {
-            RendererKind::Direct => Self::OneByOne(direct::radiance),
+            RendererKind::Direct => Self::Direct,
             RendererKind::Path if !s.spectral && path_lanes::help(scene) => Self::PathInLanes,
-            RendererKind::Path => Self::OneByOne(path::radiance),
+            RendererKind::Path => Self::Path,
             RendererKind::Raster => Self::Raster,
         }
     }
@@ -264,7 +259,15 @@ mod tests {
             for samples in [0..1, 0..3] {
                 let strata = Strata::new(scene.settings.spp);
                 let a = tile::in_lanes(&scene, strata, 8, 16, samples.clone(), &mut lanes);
-                let b = tile::one_by_one(&scene, path::radiance, strata, 8, 16, samples, &mut one);
+                let b = tile::one_by_one(
+                    &scene,
+                    crate::trace::path::radiance,
+                    strata,
+                    8,
+                    16,
+                    samples,
+                    &mut one,
+                );
                 assert_eq!(a, b, "rays and samples");
             }
             let bits = |f: &Film| {

@@ -5,7 +5,7 @@ use std::ops::Range;
 
 use glam::Vec2;
 
-use super::{Radiance, Renderer};
+use super::Renderer;
 use crate::film::Film;
 use crate::geometry::Ray;
 use crate::sampling::{PixelSampler, Strata};
@@ -13,7 +13,7 @@ use crate::scene::Scene;
 use crate::shade::{RayCount, Shading};
 use crate::spectral::SpectralScene;
 use crate::spectrum::{SampledWavelengths, Spectrum, estimate};
-use crate::trace::path_lanes;
+use crate::trace::{direct, path, path_lanes};
 
 /// Renders samples `samples` of the pixels of one tile (each pixel from the
 /// samples it has already taken on; `strata`: the pixels' stratification of
@@ -28,7 +28,8 @@ pub(super) fn render(
     tile: &mut Film,
 ) -> (u64, u64) {
     match renderer {
-        Renderer::OneByOne(radiance) => one_by_one(scene, radiance, strata, x0, y0, samples, tile),
+        Renderer::Direct => one_by_one(scene, direct::radiance, strata, x0, y0, samples, tile),
+        Renderer::Path => one_by_one(scene, path::radiance, strata, x0, y0, samples, tile),
         Renderer::PathInLanes => in_lanes(scene, strata, x0, y0, samples, tile),
         Renderer::Raster => unreachable!("the rasterizer renders no tiles"),
     }
@@ -58,10 +59,11 @@ fn camera_sample(scene: &Scene, strata: Strata, x: u32, y: u32, s: u32) -> (Ray,
     (scene.camera.ray(film_point), sampler)
 }
 
-/// [`render`] one camera sample after the other, each by `radiance`.
+/// [`render`] one camera sample after the other, each by `radiance` (a
+/// ray tracer's estimate of the radiance L along a camera ray).
 pub(super) fn one_by_one(
     scene: &Scene,
-    radiance: Radiance,
+    radiance: impl Fn(&Scene, &Shading, &Ray, &mut PixelSampler, &mut RayCount) -> Spectrum,
     strata: Strata,
     x0: u32,
     y0: u32,
