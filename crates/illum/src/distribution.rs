@@ -73,7 +73,7 @@ impl Distribution1D {
     }
 
     /// The cell u falls in, its probability and u rescaled to [0, 1) within it.
-    #[inline]
+    #[inline(always)]
     pub fn sample_discrete(&self, u: f32) -> (usize, f32, f32) {
         let n = self.func.len();
         // The last cell whose cdf is ≤ u: for a few cells (an area light of

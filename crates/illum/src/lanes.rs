@@ -363,7 +363,11 @@ impl Lane for F8 {
     }
     #[inline(always)]
     fn not(a: M8) -> M8 {
-        a.map(|v| !v)
+        let mut r = a;
+        for v in &mut r {
+            *v = !*v;
+        }
+        r
     }
     #[inline(always)]
     fn select(mask: M8, a: Self, b: Self) -> Self {

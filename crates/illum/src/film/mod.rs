@@ -49,6 +49,7 @@ impl Film {
     }
 
     /// Adds one sample to pixel (x, y); a non-finite sample is rejected.
+    #[inline]
     pub fn add_sample(&mut self, x: u32, y: u32, l: Rgb) {
         let i = self.index(x, y);
         self.taken[i] += 1;

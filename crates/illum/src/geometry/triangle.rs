@@ -187,12 +187,18 @@ pub fn intersect_triangle_pair(
     if miss_a & miss_b {
         return [None, None];
     }
-    let test = |k: usize, t_max: f32| decide(x.half(k), y.half(k), z.half(k), e.half(k), t_max);
-    let hit_a = if miss_a { None } else { test(0, t_max) };
+    // (`decide` written out twice rather than in a closure, which the
+    // optimizer may leave a call when the caller grows.)
+    let hit_a = if miss_a {
+        None
+    } else {
+        decide(x.half(0), y.half(0), z.half(0), e.half(0), t_max)
+    };
     let hit_b = if miss_b {
         None
     } else {
-        test(1, hit_a.map_or(t_max, |h| h.t))
+        let t_max = hit_a.map_or(t_max, |h| h.t);
+        decide(x.half(1), y.half(1), z.half(1), e.half(1), t_max)
     };
     [hit_a, hit_b]
 }
