@@ -76,17 +76,6 @@ pub const LIGHTS: &[LightSpec] = &[
     },
 ];
 
-/// The names of [`LIGHTS`].
-pub const LIGHT_TYPES: &[&str] = &{
-    let mut names = [""; LIGHTS.len()];
-    let mut i = 0;
-    while i < LIGHTS.len() {
-        names[i] = LIGHTS[i].spec.name;
-        i += 1;
-    }
-    names
-};
-
 /// The light type called `name`.
 pub fn light_spec(name: &str) -> Option<&'static LightSpec> {
     LIGHTS.iter().find(|l| l.spec.name == name)

@@ -257,17 +257,14 @@ mod tests {
             let (mut lanes, mut one) = (Film::new(24, 16), Film::new(24, 16));
             // Two passes, the second over a tile that has samples already.
             for samples in [0..1, 0..3] {
-                let strata = Strata::new(scene.settings.spp);
-                let a = tile::in_lanes(&scene, strata, 8, 16, samples.clone(), &mut lanes);
-                let b = tile::one_by_one(
-                    &scene,
-                    crate::trace::path::radiance,
-                    strata,
-                    8,
-                    16,
-                    samples,
-                    &mut one,
-                );
+                let pass = |film| tile::Pass {
+                    strata: Strata::new(scene.settings.spp),
+                    origin: [8, 16],
+                    samples: samples.clone(),
+                    film,
+                };
+                let a = tile::in_lanes(&scene, pass(&mut lanes));
+                let b = tile::one_by_one(&scene, crate::trace::path::radiance, pass(&mut one));
                 assert_eq!(a, b, "rays and samples");
             }
             let bits = |f: &Film| {

@@ -84,7 +84,13 @@ pub(super) fn render_tiles(
             }
             let s0 = k as u32 * pass;
             let samples = s0..(s0 + pass).min(spp);
-            let (r, n) = tile::render(scene, renderer, strata, x0, y0, samples, &mut state.film);
+            let pass = tile::Pass {
+                strata,
+                origin: [x0, y0],
+                samples,
+                film: &mut state.film,
+            };
+            let (r, n) = tile::render(scene, renderer, pass);
             state.rays += r;
             state.passes += 1;
             drop(state);

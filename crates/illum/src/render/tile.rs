@@ -15,22 +15,24 @@ use crate::spectral::SpectralScene;
 use crate::spectrum::{SampledWavelengths, Spectrum, estimate};
 use crate::trace::{direct, path, path_lanes};
 
-/// Renders samples `samples` of the pixels of one tile (each pixel from the
-/// samples it has already taken on; `strata`: the pixels' stratification of
-/// the scene's spp); by `renderer`; returns the rays traced and the samples taken.
-pub(super) fn render(
-    scene: &Scene,
-    renderer: Renderer,
-    strata: Strata,
-    x0: u32,
-    y0: u32,
-    samples: Range<u32>,
-    tile: &mut Film,
-) -> (u64, u64) {
+/// One pass over one tile: samples `samples` of its pixels (each pixel
+/// from the samples it has already taken on), stratified in `strata` (the
+/// pixels' stratification of the scene's spp), added to `film`, the tile's
+/// accumulation, whose top-left pixel is `origin` in the image.
+pub(super) struct Pass<'a> {
+    pub strata: Strata,
+    pub origin: [u32; 2],
+    pub samples: Range<u32>,
+    pub film: &'a mut Film,
+}
+
+/// Renders a pass over a tile by `renderer`; returns the rays traced and
+/// the samples taken.
+pub(super) fn render(scene: &Scene, renderer: Renderer, pass: Pass) -> (u64, u64) {
     match renderer {
-        Renderer::Direct => one_by_one(scene, direct::radiance, strata, x0, y0, samples, tile),
-        Renderer::Path => one_by_one(scene, path::radiance, strata, x0, y0, samples, tile),
-        Renderer::PathInLanes => in_lanes(scene, strata, x0, y0, samples, tile),
+        Renderer::Direct => one_by_one(scene, direct::radiance, pass),
+        Renderer::Path => one_by_one(scene, path::radiance, pass),
+        Renderer::PathInLanes => in_lanes(scene, pass),
         Renderer::Raster => unreachable!("the rasterizer renders no tiles"),
     }
 }
@@ -48,10 +50,11 @@ fn tile_pixels(
     })
 }
 
-/// Camera sample `s` of pixel (x, y), whose samples are stratified in
-/// `strata`: its camera ray and its sampler.
+/// Camera sample `s` of the pass's pixel (tx, ty) of the tile: its camera
+/// ray and its sampler.
 #[inline(always)]
-fn camera_sample(scene: &Scene, strata: Strata, x: u32, y: u32, s: u32) -> (Ray, PixelSampler) {
+fn camera_sample(scene: &Scene, pass: &Pass, tx: u32, ty: u32, s: u32) -> (Ray, PixelSampler) {
+    let (x, y, strata) = (pass.origin[0] + tx, pass.origin[1] + ty, pass.strata);
     let pixel = y as u64 * scene.camera.width as u64 + x as u64;
     let sampler = PixelSampler::in_strata(scene.settings.seed, pixel, s, strata)
         .with_kind(scene.settings.sampler);
@@ -64,21 +67,17 @@ fn camera_sample(scene: &Scene, strata: Strata, x: u32, y: u32, s: u32) -> (Ray,
 pub(super) fn one_by_one(
     scene: &Scene,
     radiance: impl Fn(&Scene, &Shading, &Ray, &mut PixelSampler, &mut RayCount) -> Spectrum,
-    strata: Strata,
-    x0: u32,
-    y0: u32,
-    samples: Range<u32>,
-    tile: &mut Film,
+    pass: Pass,
 ) -> (u64, u64) {
     let mut rays = RayCount::default();
     let rgb = Shading::of(scene);
     let mut spectral = SpectralScene::default();
     let mut taken = 0;
-    let pixels: Vec<_> = tile_pixels(tile, samples).collect();
+    let pixels: Vec<_> = tile_pixels(pass.film, pass.samples.clone()).collect();
     for (tx, ty, samples) in pixels {
         taken += samples.len() as u64;
         for s in samples {
-            let (ray, mut sampler) = camera_sample(scene, strata, x0 + tx, y0 + ty, s);
+            let (ray, mut sampler) = camera_sample(scene, &pass, tx, ty, s);
             let l = if scene.settings.spectral {
                 let w = SampledWavelengths::visible(sampler.next_1d() as f64);
                 spectral.update(scene, &w);
@@ -87,7 +86,7 @@ pub(super) fn one_by_one(
             } else {
                 radiance(scene, &rgb, &ray, &mut sampler, &mut rays)
             };
-            tile.add_sample(tx, ty, l);
+            pass.film.add_sample(tx, ty, l);
         }
     }
     (rays.0, taken)
@@ -96,23 +95,18 @@ pub(super) fn one_by_one(
 /// [`render`] by the path tracer in lanes (which computes each camera
 /// sample's radiance as the path tracer one by one does): the same samples,
 /// drawn and added to the film in the same order, so the same bits.
-pub(super) fn in_lanes(
-    scene: &Scene,
-    strata: Strata,
-    x0: u32,
-    y0: u32,
-    samples: Range<u32>,
-    tile: &mut Film,
-) -> (u64, u64) {
+pub(super) fn in_lanes(scene: &Scene, pass: Pass) -> (u64, u64) {
     // (A plain loop into a vector of the right size: collecting the
     // flattened iterator grew it step by step.)
-    let mut jobs = Vec::with_capacity(tile.width as usize * tile.height as usize * samples.len());
-    for (tx, ty, samples) in tile_pixels(tile, samples) {
+    let film = &*pass.film;
+    let size = film.width as usize * film.height as usize * pass.samples.len();
+    let mut jobs = Vec::with_capacity(size);
+    for (tx, ty, samples) in tile_pixels(film, pass.samples.clone()) {
         jobs.extend(samples.map(|s| (tx, ty, s)));
     }
     let start = |job: usize| {
         let (tx, ty, s) = jobs[job];
-        camera_sample(scene, strata, x0 + tx, y0 + ty, s)
+        camera_sample(scene, &pass, tx, ty, s)
     };
     let mut l = vec![Spectrum::BLACK; jobs.len()];
     let mut rays = RayCount::default();
@@ -126,7 +120,7 @@ pub(super) fn in_lanes(
         &mut rays,
     );
     for (&(tx, ty, _), l) in jobs.iter().zip(l) {
-        tile.add_sample(tx, ty, l);
+        pass.film.add_sample(tx, ty, l);
     }
     (rays.0, jobs.len() as u64)
 }

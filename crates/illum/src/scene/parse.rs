@@ -18,7 +18,7 @@ use super::{
 use crate::error::Result;
 use crate::film::decode_image;
 use crate::geometry::{Disk, Mesh, Sphere, Transform};
-use crate::light::{AmbientLight, Declared, LIGHT_TYPES, Source as LightSource, light_spec};
+use crate::light::{AmbientLight, Declared, LIGHTS, Source as LightSource, light_spec};
 
 pub(super) fn parse(text: &str, file: &Path, read_file: ReadFile) -> Result<Scene> {
     let src = SceneText { file, text };
@@ -252,7 +252,11 @@ fn light(t: &Table, read_file: ReadFile) -> Result<Declared> {
     let spec = light_spec(name).ok_or_else(|| {
         kind.error(format!(
             "unknown light type `{name}`; expected one of: {}",
-            LIGHT_TYPES.join(", ")
+            LIGHTS
+                .iter()
+                .map(|l| l.spec.name)
+                .collect::<Vec<_>>()
+                .join(", ")
         ))
     })?;
     let keys: Vec<&str> = std::iter::once("type")
