@@ -2,7 +2,6 @@
 //! their loading from TOML scene files (`docs/scene-format.md`).
 
 mod camera;
-mod doc;
 mod material;
 mod obj;
 mod parse;
@@ -176,13 +175,8 @@ pub fn parse_material(snippet: &str, origin: &Path) -> Result<Material> {
         file: origin,
         text: &text,
     };
-    let root = doc::parse(&text).map_err(|e| {
-        shift(src.error(e.span().unwrap_or(0..0), "(syntax)", e.message().trim_end()))
-    })?;
-    let doc::Value::Table(entries) = root.get_ref() else {
-        unreachable!("a TOML document is a table")
-    };
-    let top = reader::Table::new(&src, String::new(), root.span(), entries);
+    let root = src.parse().map_err(shift)?;
+    let top = reader::Table::new(&src, String::new(), root.span(), root.get_ref());
     let tables = top
         .require("material")
         .and_then(|f| f.tables())

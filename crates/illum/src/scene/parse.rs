@@ -8,7 +8,6 @@ use glam::Vec3;
 use strum::VariantNames;
 
 use super::ReadFile;
-use super::doc::{self, Value};
 use super::obj::parse_obj;
 use super::reader::{Field, SceneText, Table};
 use super::values::{locate, read};
@@ -22,14 +21,8 @@ use crate::light::{AmbientLight, Declared, LIGHTS, Source as LightSource, light_
 
 pub(super) fn parse(text: &str, file: &Path, read_file: ReadFile) -> Result<Scene> {
     let src = SceneText { file, text };
-    let root = doc::parse(text).map_err(|e| {
-        let span = e.span().unwrap_or(0..0);
-        src.error(span, "(syntax)", e.message().trim_end().to_owned())
-    })?;
-    let Value::Table(entries) = root.get_ref() else {
-        return Err(src.error(root.span(), "(document)", "expected a table of sections"));
-    };
-    let top = Table::new(&src, String::new(), root.span(), entries);
+    let root = src.parse()?;
+    let top = Table::new(&src, String::new(), root.span(), root.get_ref());
     top.only(&["camera", "render", "material", "light", "shape"])?;
 
     let camera = camera(&top.require("camera")?.table()?)?;
@@ -384,7 +377,7 @@ fn transform(t: &Table) -> Result<Transform> {
     let scale_field = t.get("scale");
     let scale = match &scale_field {
         Some(f) => match f.value.get_ref() {
-            Value::Array(_) => f.vec3()?,
+            toml::de::DeValue::Array(_) => f.vec3()?,
             _ => Vec3::splat(f.number()? as f32),
         },
         None => Vec3::ONE,

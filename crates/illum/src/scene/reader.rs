@@ -1,15 +1,17 @@
-//! Typed, checked access to a spanned TOML document. Every accessor knows the
-//! key path and the span of what it reads, so every error it returns names the
-//! file, line, column and field. [`Table::only`] rejects keys a table does
-//! not accept, naming those it does.
+//! Typed, checked access to a TOML document as toml's parser gives it
+//! ([`DeTable`]: every key and value with its byte span, tables in file
+//! order). Every accessor knows the key path and the span of what it reads,
+//! so every error it returns names the file, line, column and field.
+//! [`Table::only`] rejects keys a table does not accept, naming those it
+//! does.
 
 use std::ops::Range;
 use std::path::Path;
 
 use glam::Vec3;
 use toml::Spanned;
+use toml::de::{DeInteger, DeString, DeTable, DeValue};
 
-use super::doc::Value;
 use crate::error::{Error, Result};
 use crate::spectrum::Rgb;
 
@@ -19,7 +21,15 @@ pub struct SceneText<'a> {
     pub text: &'a str,
 }
 
-impl SceneText<'_> {
+impl<'a> SceneText<'a> {
+    /// The document, or its syntax error at its line and column.
+    pub fn parse(&self) -> Result<Spanned<DeTable<'a>>> {
+        DeTable::parse(self.text).map_err(|e| {
+            let span = e.span().unwrap_or(0..0);
+            self.error(span, "(syntax)", e.message().trim_end().to_owned())
+        })
+    }
+
     /// 1-based line and column (in characters) of a byte offset.
     pub fn line_column(&self, offset: usize) -> (usize, usize) {
         let before = &self.text[..offset.min(self.text.len())];
@@ -45,7 +55,20 @@ impl SceneText<'_> {
 pub struct Field<'a> {
     pub src: &'a SceneText<'a>,
     pub path: String,
-    pub value: &'a Spanned<Value>,
+    pub value: &'a Spanned<DeValue<'a>>,
+}
+
+/// The kind of a value, for "expected …, found …" messages.
+fn kind(v: &DeValue) -> &'static str {
+    match v {
+        DeValue::Boolean(_) => "a boolean",
+        DeValue::Integer(_) => "an integer",
+        DeValue::Float(_) => "a number",
+        DeValue::String(_) => "a string",
+        DeValue::Datetime(_) => "a date-time",
+        DeValue::Array(_) => "an array",
+        DeValue::Table(_) => "a table",
+    }
 }
 
 impl<'a> Field<'a> {
@@ -60,20 +83,20 @@ impl<'a> Field<'a> {
     fn expected(&self, what: &str) -> Error {
         self.error(format!(
             "expected {what}, found {}",
-            self.value.get_ref().kind()
+            kind(self.value.get_ref())
         ))
     }
 
     pub fn str(&self) -> Result<&'a str> {
         match self.value.get_ref() {
-            Value::Str(s) => Ok(s),
+            DeValue::String(s) => Ok(s),
             _ => Err(self.expected("a string")),
         }
     }
 
     pub fn bool(&self) -> Result<bool> {
         match self.value.get_ref() {
-            Value::Bool(b) => Ok(*b),
+            DeValue::Boolean(b) => Ok(*b),
             _ => Err(self.expected("true or false")),
         }
     }
@@ -81,8 +104,8 @@ impl<'a> Field<'a> {
     /// A finite number (integer or float).
     pub fn number(&self) -> Result<f64> {
         let x = match self.value.get_ref() {
-            Value::Int(i) => *i as f64,
-            Value::Float(x) => *x,
+            DeValue::Integer(i) => self.int(i)? as f64,
+            DeValue::Float(x) => x.as_str().parse().map_err(|_| self.expected("a number"))?,
             _ => return Err(self.expected("a number")),
         };
         if !x.is_finite() {
@@ -102,18 +125,25 @@ impl<'a> Field<'a> {
 
     /// An integer in [lo, hi].
     pub fn integer(&self, lo: i64, hi: i64) -> Result<i64> {
-        let Value::Int(i) = self.value.get_ref() else {
+        let DeValue::Integer(i) = self.value.get_ref() else {
             return Err(self.expected("an integer"));
         };
+        let i = &self.int(i)?;
         if *i < lo || *i > hi {
             return Err(self.error(format!("{i} is out of range: must be in {lo}..={hi}")));
         }
         Ok(*i)
     }
 
-    pub fn array(&self) -> Result<&'a [Spanned<Value>]> {
+    /// A TOML integer as an i64.
+    fn int(&self, i: &DeInteger) -> Result<i64> {
+        i64::from_str_radix(i.as_str(), i.radix())
+            .map_err(|_| self.error(format!("the integer {i} does not fit in 64 bits")))
+    }
+
+    pub fn array(&self) -> Result<&'a [Spanned<DeValue<'a>>]> {
         match self.value.get_ref() {
-            Value::Array(a) => Ok(a),
+            DeValue::Array(a) => Ok(a),
             _ => Err(self.expected("an array")),
         }
     }
@@ -144,8 +174,8 @@ impl<'a> Field<'a> {
     /// least 0 and, if `max` is given, at most `max`.
     pub fn color(&self, max: Option<f64>) -> Result<Rgb> {
         let c = match self.value.get_ref() {
-            Value::Int(_) | Value::Float(_) => Rgb::gray(self.number()? as f32),
-            Value::Array(_) => Rgb::from(self.numbers::<3>()?),
+            DeValue::Integer(_) | DeValue::Float(_) => Rgb::gray(self.number()? as f32),
+            DeValue::Array(_) => Rgb::from(self.numbers::<3>()?),
             _ => return Err(self.expected("a colour ([r, g, b] or one number)")),
         };
         for v in c.to_array() {
@@ -162,7 +192,7 @@ impl<'a> Field<'a> {
 
     pub fn table(&self) -> Result<Table<'a>> {
         match self.value.get_ref() {
-            Value::Table(entries) => Ok(Table::new(
+            DeValue::Table(entries) => Ok(Table::new(
                 self.src,
                 self.path.clone(),
                 self.span(),
@@ -194,22 +224,26 @@ pub struct Table<'a> {
     pub src: &'a SceneText<'a>,
     pub path: String,
     pub span: Range<usize>,
-    entries: &'a [(Spanned<String>, Spanned<Value>)],
+    entries: Vec<Entry<'a>>,
     paths: Vec<String>,
 }
+
+/// A key and its value.
+type Entry<'a> = (&'a Spanned<DeString<'a>>, &'a Spanned<DeValue<'a>>);
 
 impl<'a> Table<'a> {
     pub fn new(
         src: &'a SceneText<'a>,
         path: String,
         span: Range<usize>,
-        entries: &'a [(Spanned<String>, Spanned<Value>)],
+        entries: &'a DeTable<'a>,
     ) -> Self {
+        let entries: Vec<Entry<'a>> = entries.iter().collect();
         let paths = entries
             .iter()
             .map(|(k, _)| {
                 if path.is_empty() {
-                    k.get_ref().clone()
+                    k.get_ref().to_string()
                 } else {
                     format!("{path}.{}", k.get_ref())
                 }
@@ -230,7 +264,7 @@ impl<'a> Table<'a> {
         Some(Field {
             src: self.src,
             path: self.paths[i].clone(),
-            value: &self.entries[i].1,
+            value: self.entries[i].1,
         })
     }
 
@@ -250,7 +284,7 @@ impl<'a> Table<'a> {
     /// Rejects any key not in `accepted`, naming the accepted ones.
     pub fn only(&self, accepted: &[&str]) -> Result<()> {
         for (i, (key, _)) in self.entries.iter().enumerate() {
-            if !accepted.contains(&key.get_ref().as_str()) {
+            if !accepted.contains(&key.get_ref().as_ref()) {
                 return Err(self.src.error(
                     key.span(),
                     &self.paths[i],
@@ -263,5 +297,80 @@ impl<'a> Table<'a> {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn with_table<T>(text: &str, f: impl FnOnce(&Table) -> T) -> T {
+        let src = SceneText {
+            file: Path::new("t.toml"),
+            text,
+        };
+        let root = src.parse().unwrap();
+        f(&Table::new(
+            &src,
+            String::new(),
+            root.span(),
+            root.get_ref(),
+        ))
+    }
+
+    fn error_of(e: Error) -> (usize, usize, String, String) {
+        match e {
+            Error::Scene {
+                line,
+                column,
+                field,
+                message,
+                ..
+            } => (line, column, field, message),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn values_keep_their_spans_and_tables_their_order() {
+        let text = "b = 1\na = [1.5, \"x\", 0x10]\n[t]\nc = 2000-01-01\nd = 99999999999999999999\n";
+        with_table(text, |top| {
+            let a = top.get("a").unwrap();
+            assert_eq!(&text[a.span()], "[1.5, \"x\", 0x10]");
+            let items = a.array().unwrap();
+            assert_eq!(&text[items[1].span()], "\"x\"");
+            let field = |i: usize| Field {
+                src: top.src,
+                path: format!("a[{i}]"),
+                value: &items[i],
+            };
+            assert_eq!(field(0).number().unwrap(), 1.5);
+            assert_eq!(field(2).integer(0, 100).unwrap(), 16);
+            // Unknown keys are reported in the order of the file.
+            let (line, column, field, message) = error_of(top.only(&["t"]).unwrap_err());
+            assert_eq!((line, column, field.as_str()), (1, 1, "b"));
+            assert!(message.contains("unknown field `b`"), "{message}");
+            let t = top.require("t").unwrap().table().unwrap();
+            let (line, column, field, message) =
+                error_of(t.get("c").unwrap().number().unwrap_err());
+            assert_eq!((line, column, field.as_str()), (4, 5, "t.c"));
+            assert!(message.contains("found a date-time"), "{message}");
+            let (line, _, field, message) =
+                error_of(t.get("d").unwrap().integer(0, 10).unwrap_err());
+            assert_eq!((line, field.as_str()), (5, "t.d"));
+            assert!(message.contains("does not fit in 64 bits"), "{message}");
+        });
+    }
+
+    #[test]
+    fn syntax_errors_and_duplicate_keys_have_a_line() {
+        for (text, want) in [("x = 1\na = = 2\n", 2), ("a = 1\nb = 2\na = 3\n", 3)] {
+            let src = SceneText {
+                file: Path::new("t.toml"),
+                text,
+            };
+            let (line, _, field, _) = error_of(src.parse().unwrap_err());
+            assert_eq!((line, field.as_str()), (want, "(syntax)"), "{text:?}");
+        }
     }
 }
