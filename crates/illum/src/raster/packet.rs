@@ -8,8 +8,10 @@
 //! materials, and E_L the irradiance each delta light (point, spot,
 //! directional) delivers at normal incidence — exactly what
 //! [`crate::shade::local_illumination`] computes for delta lights without
-//! shadows, with the same model and light formulas ([`crate::lanes`]) run
-//! on eight lanes. Scenes with lights that have extent, shadow maps, and
+//! shadows, with the same model and light formulas ([`crate::lanes`]) and
+//! the same light term ([`crate::shade::sample_term`]) run on eight lanes.
+//! (It adds the terms to the ambient one light after the other, where the
+//! scalar model adds their sum to it: the two agree to rounding.) Scenes with lights that have extent, shadow maps, and
 //! models without a cosine form (mirror, Cook–Torrance) are shaded one
 //! point at a time instead.
 
@@ -19,6 +21,7 @@ use crate::brdf::{Brdf, Lambert, Model, Phong};
 use crate::lanes::{F8, Lane, V3, WIDTH};
 use crate::light::{AmbientLight, Source};
 use crate::scene::Material;
+use crate::shade::sample_term;
 use crate::spectrum::Rgb;
 
 /// A point to shade: world position, normal (of any length: normalized
@@ -264,11 +267,14 @@ fn radiance(
         };
         let cos_i = n_s.dot(wi);
         let f = model.f_r(cos_i, cos_o, wi.dot(wo));
+        // The local model's term with E = I k, pdf 1 and weight 1, where
+        // the light is above the surface (a NaN cosine, at the light, is not).
+        let e = intensity.to_array().map(|e| F8::splat(e) * k);
+        let one = F8::splat(1.0);
+        let term = sample_term(f, e, cos_i, one, one, 1.0);
         let lit = cos_i.gt(zero);
-        let e = intensity.to_array();
         for c in 0..3 {
-            let term = f[c] * (F8::splat(e[c]) * k) * cos_i;
-            l[c] = l[c] + F8::select(lit, term, zero);
+            l[c] = l[c] + F8::select(lit, term[c], zero);
         }
     }
     let emission = m.emission.to_array();
