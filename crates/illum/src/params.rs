@@ -303,13 +303,6 @@ impl Values {
             .map(|(_, v)| v)
     }
 
-    pub fn text(&self, name: &'static str) -> Option<&str> {
-        match self.get(name) {
-            Some(Value::Text(s)) => Some(s),
-            _ => None,
-        }
-    }
-
     /// Whether the table gives `name` (or it has a default).
     pub fn has(&self, name: &str) -> bool {
         self.get(name).is_some()
