@@ -876,7 +876,7 @@ fn brdf_params_prints_each_parameter_with_range_default_and_unit() {
         ("diffuse", "0", "[0, 1]"),
         ("distribution", "\"beckmann\"", "beckmann, ggx"),
         ("shadowing", "\"v-groove\"", "v-groove, smith"),
-        ("roughness", "0.3", "(0, 10]"),
+        ("roughness", "0.3", "[0.0001, 10]"),
         ("normalization", "\"physical\"", "physical, course"),
         ("ior", "none: ior = 1.5", "(0, 10]"),
         ("f0", "none: ior = 1.5", "[0, 1]"),
@@ -894,8 +894,8 @@ fn brdf_params_prints_each_parameter_with_range_default_and_unit() {
     assert_eq!(params.len(), text.lines().count() - 2, "the same rows");
     let roughness = params.iter().find(|p| p["name"] == "roughness").unwrap();
     assert_eq!(roughness["default"], 0.3);
-    assert_eq!(roughness["interval"]["min"], 0.0);
-    assert_eq!(roughness["interval"]["min_open"], true);
+    assert_eq!(roughness["interval"]["min"], 1e-4);
+    assert_eq!(roughness["interval"]["min_open"], false);
     assert_eq!(roughness["interval"]["max"], 10.0);
     let o = illum(&["brdf", "params", "ward"], &dir);
     assert_eq!(o.status.code(), Some(2));

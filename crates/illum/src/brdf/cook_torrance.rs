@@ -60,10 +60,10 @@ const PARAMS: [Param; 10] = {
         },
         Param {
             name: "roughness",
-            kind: Kind::Number(Interval::open_closed(0.0, 10.0)),
+            kind: Kind::Number(Interval::closed(1e-4, 10.0)),
             default: Default::Number(0.3),
             unit: "",
-            meaning: "m, the RMS slope of the facets (Beckmann's α in pbrt and Mitsuba)",
+            meaning: "m, the RMS slope of the facets (Beckmann's α in pbrt and Mitsuba); from 1e-4, where the model is finite everywhere",
         },
         Param {
             name: "normalization",

@@ -418,3 +418,116 @@ fn cook_torrance_with_smith_g_agrees_with_mitsubas_rough_conductor() {
         }
     }
 }
+
+/// The values of a spec's parameters as the reader gives them when a table
+/// gives none (the defaults; absent ones left out).
+fn defaults(spec: &crate::params::Spec) -> crate::params::Values {
+    use crate::params::{Default, Value, Values};
+    let mut v = Values::default();
+    for p in spec.params {
+        let value = match p.default {
+            Default::Number(x) => Value::Number(x),
+            Default::Grey(g) => Value::Colour(Spectrum::gray(g as f32)),
+            Default::Choice(c) => Value::Choice(c),
+            Default::Bool(b) => Value::Bool(b),
+            _ => continue,
+        };
+        v.set(p.name, value);
+    }
+    for p in spec.params {
+        if let Default::SameAs(other) = p.default
+            && let Some(value) = v.get(other).cloned()
+        {
+            v.set(p.name, value);
+        }
+    }
+    v
+}
+
+#[test]
+fn every_model_is_finite_over_the_whole_range_of_each_parameter() {
+    // Each number and colour at the ends of its range (the nearest f32
+    // inside an open end, 10⁶ for an unbounded one), every choice, the Fresnel keys one
+    // at a time: f_r, its pdf and its samples stay finite for any pair of
+    // directions above the surface, grazing ones included.
+    use crate::params::{Kind, Value};
+    const FRESNEL: [&str; 5] = ["conductor", "eta", "k", "ior", "f0"];
+    let mut rng = Rng::new(17);
+    // The f32 next to an open end: the closest value a scene may give.
+    let next = |x: f64, up: bool| {
+        let x = x as f32;
+        let bits = x.to_bits();
+        let step = if (x >= 0.0) == up { bits + 1 } else { bits - 1 };
+        (if x == 0.0 {
+            f32::from_bits(1).copysign(if up { 1.0 } else { -1.0 })
+        } else {
+            f32::from_bits(step)
+        }) as f64
+    };
+    let ends = |i: &crate::params::Interval| {
+        let lo = i.lo.map(|lo| if i.lo_open { next(lo, true) } else { lo });
+        let hi = i.hi.map(|hi| if i.hi_open { next(hi, false) } else { hi });
+        [lo.unwrap_or(-1e6), hi.unwrap_or(1e6)]
+    };
+    for m in MODELS {
+        let base = defaults(m.spec);
+        let mut variants = vec![base.clone()];
+        for p in m.spec.params {
+            let values: Vec<Value> = match p.kind {
+                Kind::Number(i) => ends(&i).map(Value::Number).to_vec(),
+                Kind::Colour(i) => ends(&i)
+                    .map(|x| Value::Colour(Spectrum::gray(x as f32)))
+                    .to_vec(),
+                Kind::Choice(names) => names.iter().map(|&c| Value::Choice(c)).collect(),
+                _ => continue,
+            };
+            for value in values {
+                let mut v = base.clone();
+                if FRESNEL.contains(&p.name) {
+                    let mut only = crate::params::Values::default();
+                    for q in m.spec.params.iter().filter(|q| !FRESNEL.contains(&q.name)) {
+                        if let Some(x) = v.get(q.name) {
+                            only.set(q.name, x.clone());
+                        }
+                    }
+                    v = only;
+                    if p.name == "eta" {
+                        v.set("k", Value::Colour(Spectrum::gray(0.0)));
+                    }
+                    if p.name == "k" {
+                        v.set("eta", Value::Colour(Spectrum::gray(1.5)));
+                    }
+                }
+                v.set(p.name, value);
+                variants.push(v);
+            }
+        }
+        for v in variants {
+            let model = (m.build)(&v).unwrap_or_else(|e| panic!("{}: {v:?}: {e:?}", m.spec.name));
+            for k in 0..400 {
+                // Grazing directions too: cos θ down to 1e-6.
+                let cos = |r: f32| {
+                    if k % 4 == 0 {
+                        1e-6 + 1e-3 * r
+                    } else {
+                        r.max(1e-6)
+                    }
+                };
+                let (ti, to) = (cos(rng.f32()).acos(), cos(rng.f32()).acos());
+                let wi = direction(ti, rng.range(0.0, 2.0 * PI));
+                let wo = direction(to, rng.range(0.0, 2.0 * PI));
+                let f = model.eval(wi, wo);
+                let pdf = model.pdf(wo, wi);
+                let sample = model.sample(wo, Vec2::new(rng.f32(), rng.f32()));
+                let finite = f.is_finite()
+                    && pdf.is_finite()
+                    && sample.is_none_or(|s| s.f.is_finite() && s.pdf.is_finite());
+                assert!(
+                    finite,
+                    "{} {v:?}: f {f:?}, pdf {pdf}, sample {sample:?} at {wi} {wo}",
+                    m.spec.name
+                );
+            }
+        }
+    }
+}

@@ -143,6 +143,18 @@ mod tests {
                 "material[0].roughness",
                 "roughness",
             ),
+            // Below the range the model is finite on (it gave NaN), and a
+            // number that is 0 as an f32.
+            (
+                "model = \"cook-torrance\"\nroughness = 1e-30",
+                "material[0].roughness",
+                "roughness",
+            ),
+            (
+                "model = \"cook-torrance\"\nior = 1e-320",
+                "material[0].ior",
+                "(0, 10]",
+            ),
             (
                 "model = \"cook-torrance\"\nior = 1.5\nf0 = 0.04",
                 "material[0].f0",

@@ -630,6 +630,12 @@ material = "grey"
                 "light[0].direction",
                 6,
             ),
+            // Finite as f64, not as the f32 the light holds.
+            (
+                "type = \"point\"\nposition = [0, 1e39, 0]\nintensity = 1",
+                "light[0].position",
+                6,
+            ),
             (
                 "type = \"spot\"\nposition = [0, 1, 0]\nlook_at = [0, 0, 0]\nintensity = 1\ninner_angle = 40\nouter_angle = 30",
                 "light[0].inner_angle",

@@ -42,11 +42,20 @@ pub(super) fn read(t: &Table, spec: &Spec) -> Result<Values> {
 
 /// The value of field `f`, parameter `name` of type `kind`.
 fn value(f: &Field, name: &str, kind: &Kind) -> Result<Value> {
-    let out_of_range = |x: f64, rule: String| f.error(format!("{x} is out of range: {rule}"));
+    let out_of_range = |x: f64, rule: String| {
+        // 1e-30 rather than 0.000…001.
+        let x = if x != 0.0 && !(1e-4..1e6).contains(&x.abs()) {
+            format!("{x:e}")
+        } else {
+            format!("{x}")
+        };
+        f.error(format!("{x} is out of range: {rule}"))
+    };
     Ok(match kind {
         Kind::Number(i) => {
             let x = f.number()?;
-            if !i.contains(x) {
+            // Checked as the f32 the model gets too (1e-320 is 0 there).
+            if !i.contains(x) || !i.contains(x as f32 as f64) {
                 return Err(out_of_range(x, format!("{name} must be {}", i.phrase())));
             }
             Value::Number(x)
@@ -59,7 +68,13 @@ fn value(f: &Field, name: &str, kind: &Kind) -> Result<Value> {
             }
             Value::Colour(c)
         }
-        Kind::Vector => Value::Vector(f.vec3()?.as_dvec3().to_array()),
+        Kind::Vector => {
+            let v = f.vec3()?;
+            if !v.is_finite() {
+                return Err(f.error("each component must be within f32's range (±3.4e38)"));
+            }
+            Value::Vector(v.as_dvec3().to_array())
+        }
         Kind::Triple(i) => {
             let xs = f.numbers::<3>()?;
             if let Some(&x) = xs.iter().find(|&&x| !i.contains(x as f64)) {
