@@ -178,10 +178,8 @@ fn bench_raster(args: RasterArgs) -> Result<()> {
     println!("frame_ms: {median:.3}");
     if let Some(out) = &args.out {
         let bytes: Vec<u8> = fb.iter().flat_map(|p| [p[0], p[1], p[2]]).collect();
-        image::RgbImage::from_raw(w, h, bytes)
-            .expect("size")
-            .save(out)
-            .with_context(|| format!("writing {}", out.display()))?;
+        let png = illum::film::encode_png(w, h, bytes).map_err(|e| anyhow::anyhow!(e))?;
+        illum::film::write_bytes(out, &png)?;
     }
     Ok(())
 }
@@ -378,7 +376,7 @@ fn dump(
             .flat_map(f32::to_le_bytes)
             .collect();
         let path = dir.join(format!("rays_{label}.bin"));
-        std::fs::write(&path, bytes).with_context(|| format!("cannot write {}", path.display()))?;
+        illum::film::write_bytes(&path, &bytes)?;
     }
     let bytes: Vec<u8> = hits
         .iter()
@@ -386,7 +384,7 @@ fn dump(
         .flatten()
         .collect();
     let path = dir.join(format!("hits_{label}.bin"));
-    std::fs::write(&path, bytes).with_context(|| format!("cannot write {}", path.display()))
+    Ok(illum::film::write_bytes(&path, &bytes)?)
 }
 
 fn bench_bvh(args: BvhArgs) -> Result<()> {

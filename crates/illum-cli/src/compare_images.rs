@@ -300,15 +300,9 @@ fn write_diff(a: &Image, b: &Image, range: f64, out: &Path) -> Result<()> {
         let code = (255.0 * t.abs().powf(1.0 / 2.2)).round() as u8;
         bytes.extend(if t >= 0.0 { [code, 0, 0] } else { [0, 0, code] });
     }
-    let img = image::RgbImage::from_raw(a.width as u32, a.height as u32, bytes)
-        .ok_or_else(|| anyhow!("diff image size mismatch"))?;
-    img.save_with_format(out, image::ImageFormat::Png)
-        .map_err(|e| {
-            BadInput(format!(
-                "{}: cannot write the diff image: {e}",
-                out.display()
-            ))
-        })?;
+    let png = illum::film::encode_png(a.width as u32, a.height as u32, bytes)
+        .map_err(|e| anyhow!("the diff image: {e}"))?;
+    illum::film::write_bytes(out, &png)?;
     Ok(())
 }
 

@@ -19,9 +19,7 @@ pub fn save(svg: &str, path: &Path) -> Result<()> {
 /// [`save`] with the PNG rasterized at `scale` times the SVG's size.
 pub fn save_at(svg: &str, path: &Path, scale: f32) -> Result<()> {
     match illum::film::extension(path).as_deref() {
-        Some("svg") => {
-            std::fs::write(path, svg).with_context(|| format!("cannot write {}", path.display()))?
-        }
+        Some("svg") => illum::film::write_bytes(path, svg.as_bytes())?,
         Some("png") => {
             let mut options = resvg::usvg::Options::default();
             let fonts = options.fontdb_mut();
@@ -47,9 +45,8 @@ pub fn save_at(svg: &str, path: &Path, scale: f32) -> Result<()> {
                 resvg::tiny_skia::Transform::from_scale(scale, scale),
                 &mut pixmap.as_mut(),
             );
-            pixmap
-                .save_png(path)
-                .with_context(|| format!("cannot write {}", path.display()))?;
+            let png = pixmap.encode_png().context("PNG encoding")?;
+            illum::film::write_bytes(path, &png)?;
         }
         _ => {
             return Err(BadInput(format!(

@@ -901,3 +901,45 @@ fn brdf_params_prints_each_parameter_with_range_default_and_unit() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("lambert, mirror, phong, blinn-phong, cook-torrance"));
 }
+
+#[test]
+fn a_full_disk_is_an_error_for_every_image_and_figure_written() {
+    // /dev/full takes no byte: each write must fail with exit 2 and the
+    // file's name, never report success (the PNG and EXR codecs' own
+    // writers dropped the error of their last flush).
+    if !Path::new("/dev/full").exists() {
+        return;
+    }
+    let dir = workdir("full");
+    for name in ["full.png", "full.exr", "full.pfm", "full.svg"] {
+        std::os::unix::fs::symlink("/dev/full", dir.join(name)).unwrap();
+    }
+    let lambert = "model = \"lambert\"";
+    let runs: [&[&str]; 5] = [
+        &["render", "--res", "16x16", "--spp", "1", "-o", "full.png"],
+        &["render", "--res", "16x16", "--spp", "1", "-o", "full.exr"],
+        &["render", "--res", "16x16", "--spp", "1", "-o", "full.pfm"],
+        &[
+            "brdf",
+            "sphere",
+            "--material",
+            lambert,
+            "--size",
+            "8",
+            "--spp",
+            "1",
+            "-o",
+            "full.png",
+        ],
+        &["brdf", "plot", "--material", lambert, "-o", "full.svg"],
+    ];
+    for args in runs {
+        let o = illum(args, &dir);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains("full.") && err.contains("No space left"),
+            "{args:?}: {err}"
+        );
+    }
+}

@@ -56,10 +56,10 @@ pub fn write_checkpoint(
         Encoding::FAST_LOSSLESS,
         AnyChannels::sort(channels.into()),
     );
-    Image::from_layer(layer)
-        .write()
-        .to_file(path)
-        .map_err(|e| format!("{}: cannot write the checkpoint: {e}", path.display()))
+    let image = Image::from_layer(layer);
+    let bytes = super::write::exr_bytes(|out| image.write().non_parallel().to_buffered(out))
+        .map_err(|e| format!("{}: cannot write the checkpoint: {e}", path.display()))?;
+    super::write::write_bytes(path, &bytes).map_err(|e| e.to_string())
 }
 
 /// Reads a checkpoint: the film and the identity it was written with.

@@ -13,7 +13,9 @@ pub use checkpoint::{read_checkpoint, write_checkpoint};
 pub use part::{Part, TILE};
 
 pub use read::{Image, decode_exr, decode_image, decode_pfm, extension, read_image};
-pub use write::{OutputOptions, PART_PREFIX, encode_8bit, write, write_part};
+pub use write::{
+    OutputOptions, PART_PREFIX, encode_8bit, encode_png, write, write_bytes, write_part,
+};
 
 use crate::spectrum::Rgb;
 

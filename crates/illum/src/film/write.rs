@@ -7,7 +7,6 @@
 //!   rounding or (with `dither`) by adding uniform noise of one step before
 //!   truncation, which removes banding in smooth gradients.
 
-use std::io::Write;
 use std::path::Path;
 
 use super::read::extension;
@@ -48,9 +47,9 @@ pub fn write(film: &Film, path: &Path, options: &OutputOptions) -> Result<()> {
     }
     let pixels = film.pixels();
     match extension(path).as_deref() {
-        Some("png") => write_png(film, &pixels, path, options).map_err(err),
-        Some("exr") => write_exr(film, &pixels, path).map_err(err),
-        Some("pfm") => write_pfm(film, &pixels, path).map_err(|e| err(e.to_string())),
+        Some("png") => write_png(film, &pixels, path, options),
+        Some("exr") => write_exr_named(film, &pixels, path, None),
+        Some("pfm") => write_pfm(film, &pixels, path),
         _ => Err(err(format!(
             "unknown image format; the extension must be one of: {}",
             EXTENSIONS.join(", ")
@@ -68,7 +67,7 @@ pub fn encode_8bit(linear: f32, scale: f32, dither: Option<f32>) -> u8 {
     q.clamp(0.0, 255.0) as u8
 }
 
-fn write_png(film: &Film, pixels: &[Rgb], path: &Path, o: &OutputOptions) -> Result<(), String> {
+fn write_png(film: &Film, pixels: &[Rgb], path: &Path, o: &OutputOptions) -> Result<()> {
     let scale = o.exposure.exp2();
     let mut bytes = Vec::with_capacity(pixels.len() * 3);
     for (i, p) in pixels.iter().enumerate() {
@@ -79,23 +78,42 @@ fn write_png(film: &Film, pixels: &[Rgb], path: &Path, o: &OutputOptions) -> Res
             bytes.push(encode_8bit(v, scale, u));
         }
     }
-    let img =
-        image::RgbImage::from_raw(film.width, film.height, bytes).ok_or("image size mismatch")?;
-    img.save_with_format(path, image::ImageFormat::Png)
-        .map_err(|e| e.to_string())
+    let png = encode_png(film.width, film.height, bytes).map_err(image_error(path))?;
+    write_bytes(path, &png)
 }
 
-fn write_exr(film: &Film, pixels: &[Rgb], path: &Path) -> Result<(), String> {
-    write_exr_named(film, pixels, path, None)
+/// An 8-bit RGB image (`rgb`: width × height × 3 bytes, rows top to
+/// bottom) as PNG bytes.
+pub fn encode_png(width: u32, height: u32, rgb: Vec<u8>) -> Result<Vec<u8>, String> {
+    let img = image::RgbImage::from_raw(width, height, rgb).ok_or("image size mismatch")?;
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    img.write_to(&mut bytes, image::ImageFormat::Png)
+        .map_err(|e| e.to_string())?;
+    Ok(bytes.into_inner())
+}
+
+/// Writes `bytes` to `path`, every error reported (a full disk too: the
+/// image codecs' own writers drop the error of their last flush).
+pub fn write_bytes(path: &Path, bytes: &[u8]) -> Result<()> {
+    std::fs::write(path, bytes).map_err(|reason| Error::Io {
+        path: path.to_path_buf(),
+        reason,
+    })
+}
+
+/// The bytes `write` writes, an EXR image: written with `non_parallel`,
+/// so that the same image gives the same bytes (in parallel, the order of
+/// the blocks in the file varied from run to run).
+pub(super) fn exr_bytes(
+    write: impl FnOnce(&mut std::io::Cursor<Vec<u8>>) -> exr::error::UnitResult,
+) -> Result<Vec<u8>, String> {
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    write(&mut bytes).map_err(|e| e.to_string())?;
+    Ok(bytes.into_inner())
 }
 
 /// An OpenEXR file of the film whose layer is called `name`, if given.
-fn write_exr_named(
-    film: &Film,
-    pixels: &[Rgb],
-    path: &Path,
-    name: Option<&str>,
-) -> Result<(), String> {
+fn write_exr_named(film: &Film, pixels: &[Rgb], path: &Path, name: Option<&str>) -> Result<()> {
     use exr::prelude::*;
     let w = film.width as usize;
     let channels = SpecificChannels::rgb(|p: Vec2<usize>| {
@@ -112,10 +130,10 @@ fn write_exr_named(
         Encoding::FAST_LOSSLESS,
         channels,
     );
-    exr::image::Image::from_layer(layer)
-        .write()
-        .to_file(path)
-        .map_err(|e| e.to_string())
+    let image = exr::image::Image::from_layer(layer);
+    let bytes = exr_bytes(|out| image.write().non_parallel().to_buffered(out))
+        .map_err(image_error(path))?;
+    write_bytes(path, &bytes)
 }
 
 /// Writes part `part` of a film (see [`Part`]) as an EXR
@@ -126,7 +144,7 @@ pub fn write_part(film: &Film, path: &Path, part: Part) -> Result<()> {
         return Err(err("a part of an image is written as .exr".into()));
     }
     let name = format!("{PART_PREFIX}{}/{}", part.index, part.count);
-    write_exr_named(film, &film.pixels(), path, Some(&name)).map_err(err)
+    write_exr_named(film, &film.pixels(), path, Some(&name))
 }
 
 /// The error for a message about writing the image at `path`.
@@ -140,19 +158,19 @@ fn image_error(path: &Path) -> impl Fn(String) -> Error + '_ {
 /// The layer-name prefix of a part file.
 pub const PART_PREFIX: &str = "illum part ";
 
-fn write_pfm(film: &Film, pixels: &[Rgb], path: &Path) -> std::io::Result<()> {
-    let mut out = std::io::BufWriter::new(std::fs::File::create(path)?);
+fn write_pfm(film: &Film, pixels: &[Rgb], path: &Path) -> Result<()> {
+    let mut out = Vec::with_capacity(32 + pixels.len() * 12);
     // A negative scale marks little-endian data; rows run bottom to top.
-    write!(out, "PF\n{} {}\n-1.0\n", film.width, film.height)?;
+    out.extend(format!("PF\n{} {}\n-1.0\n", film.width, film.height).bytes());
     let w = film.width as usize;
     for row in pixels.chunks_exact(w).rev() {
         for p in row {
             for v in p.to_array() {
-                out.write_all(&v.to_le_bytes())?;
+                out.extend(v.to_le_bytes());
             }
         }
     }
-    out.flush()
+    write_bytes(path, &out)
 }
 
 #[cfg(test)]
@@ -197,6 +215,30 @@ mod tests {
             |i: usize| f32::from_le_bytes(bytes[header.len() + 4 * i..][..4].try_into().unwrap());
         assert_eq!([v(0), v(1), v(2)], [0.0, 2.0, 0.18]);
         assert_eq!(bytes.len(), header.len() + 3 * 2 * 3 * 4);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn the_same_film_gives_the_same_exr_bytes() {
+        // Compressed in parallel, the blocks' order in the file varied from
+        // run to run; a film of many blocks, written five times.
+        let mut f = Film::new(64, 200);
+        for y in 0..200 {
+            for x in 0..64 {
+                f.add_sample(x, y, Rgb::new(x as f32 / 64.0, y as f32 / 200.0, 0.5));
+            }
+        }
+        let dir = std::env::temp_dir().join(format!("illum-exr-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("f.exr");
+        let bytes = || {
+            write(&f, &path, &OutputOptions::default()).unwrap();
+            std::fs::read(&path).unwrap()
+        };
+        let first = bytes();
+        for _ in 0..4 {
+            assert_eq!(bytes(), first);
+        }
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
