@@ -164,18 +164,18 @@ fn bench_raster(args: RasterArgs) -> Result<()> {
         .iter()
         .filter(|p| p[..3] != Rgba8.pixel(scene.settings.raster.background)[..3])
         .count();
-    println!("renderer: illum raster ({})", <&str>::from(shading));
-    println!("threads: {}", pool.current_num_threads());
-    println!("triangles: {triangles}");
-    println!("pixels: {}", w * h);
-    println!("covered_pixels: {covered}");
-    println!(
+    outln!("renderer: illum raster ({})", <&str>::from(shading));
+    outln!("threads: {}", pool.current_num_threads());
+    outln!("triangles: {triangles}");
+    outln!("pixels: {}", w * h);
+    outln!("covered_pixels: {covered}");
+    outln!(
         "frame_ms_min: {:.3}  frame_ms_max: {:.3}",
         times[0],
         times[times.len() - 1]
     );
-    println!("triangles_per_s: {:.3e}", triangles as f64 / (median / 1e3));
-    println!("frame_ms: {median:.3}");
+    outln!("triangles_per_s: {:.3e}", triangles as f64 / (median / 1e3));
+    outln!("frame_ms: {median:.3}");
     if let Some(out) = &args.out {
         let bytes: Vec<u8> = fb.iter().flat_map(|p| [p[0], p[1], p[2]]).collect();
         let png = illum::film::encode_png(w, h, bytes).map_err(|e| anyhow::anyhow!(e))?;
@@ -405,24 +405,28 @@ fn bench_bvh(args: BvhArgs) -> Result<()> {
         (None, Some(n)) => (format!("uv_sphere({n})"), uv_sphere(n)),
         (None, None) => unreachable!("clap requires one"),
     };
-    println!("mesh: {name}");
-    println!(
+    outln!("mesh: {name}");
+    outln!(
         "vertices: {}\ntriangles: {}",
         mesh.positions.len(),
         mesh.triangle_count()
     );
-    println!("load_ms: {:.1}", load.elapsed().as_secs_f64() * 1e3);
+    outln!("load_ms: {:.1}", load.elapsed().as_secs_f64() * 1e3);
     let bounds = mesh.bounds();
     let b = box_spec(&bounds);
-    println!(
+    outln!(
         "bbox_min: {:.9} {:.9} {:.9}",
-        bounds.min.x, bounds.min.y, bounds.min.z
+        bounds.min.x,
+        bounds.min.y,
+        bounds.min.z
     );
-    println!(
+    outln!(
         "bbox_max: {:.9} {:.9} {:.9}",
-        bounds.max.x, bounds.max.y, bounds.max.z
+        bounds.max.x,
+        bounds.max.y,
+        bounds.max.z
     );
-    println!("bbox_diag: {:.9}", b.diag);
+    outln!("bbox_diag: {:.9}", b.diag);
 
     let prims: Vec<Primitive> = (0..mesh.triangle_count())
         .map(|i| Primitive {
@@ -445,9 +449,9 @@ fn bench_bvh(args: BvhArgs) -> Result<()> {
             bvh = p.install(|| Bvh::build(input));
             best = best.min(start.elapsed().as_secs_f64() * 1e3);
         }
-        println!("build_ms[build_threads={t}]: {best:.1}");
+        outln!("build_ms[build_threads={t}]: {best:.1}");
     }
-    println!(
+    outln!(
         "bvh_nodes: {}\nbvh_bytes: {}",
         bvh.node_count(),
         bvh.memory_bytes()
@@ -455,12 +459,12 @@ fn bench_bvh(args: BvhArgs) -> Result<()> {
 
     let primary = primary_rays(args.width, args.height, &b);
     let incoherent = incoherent_rays(args.rays, &b, args.seed);
-    println!(
+    outln!(
         "primary_rays: {} ray_hash: {:#018x}",
         primary.len(),
         ray_hash(&primary)
     );
-    println!(
+    outln!(
         "incoherent_rays: {} ray_hash: {:#018x}",
         incoherent.len(),
         ray_hash(&incoherent)
@@ -489,7 +493,7 @@ fn bench_bvh(args: BvhArgs) -> Result<()> {
                 }
                 format!("{n} {ids} {ts:.6}")
             };
-            println!(
+            outln!(
                 "case: {label} 1 {t} {} {ms:.1} {mrays:.2} | {checksum}",
                 rays.len()
             );
@@ -501,7 +505,7 @@ fn bench_bvh(args: BvhArgs) -> Result<()> {
             }
         }
     }
-    println!("incoherent_mrays_per_s: {headline:.2}");
+    outln!("incoherent_mrays_per_s: {headline:.2}");
     Ok(())
 }
 

@@ -207,10 +207,10 @@ fn params(a: ParamsArgs) -> Result<()> {
             Some(_) => json.into_iter().next().expect("one spec"),
             None => serde_json::Value::Array(json),
         };
-        println!("{}", serde_json::to_string_pretty(&json)?);
+        outln!("{}", serde_json::to_string_pretty(&json)?);
     } else {
         let tables: Vec<String> = specs.iter().map(|s| crate::params::table(s)).collect();
-        print!("{}", tables.join("\n"));
+        out!("{}", tables.join("\n"));
     }
     Ok(())
 }
@@ -226,10 +226,10 @@ fn eval(a: EvalArgs) -> Result<()> {
         (None, Some(wi), Some(wo)) => vec![(wi, wo)],
         _ => return Err(BadInput("give --pairs FILE.csv or --wi x,y,z --wo x,y,z".into()).into()),
     };
-    println!("r,g,b");
+    outln!("r,g,b");
     for (wi, wo) in pairs {
         let f = model.eval(wi, wo);
-        println!("{},{},{}", f.r, f.g, f.b);
+        outln!("{},{},{}", f.r, f.g, f.b);
     }
     Ok(())
 }
@@ -277,7 +277,7 @@ fn albedo(a: AlbedoArgs) -> Result<()> {
     if let Some(bad) = a.angles.iter().find(|t| !(0.0..90.0).contains(*t)) {
         return Err(BadInput(format!("--angles: {bad}° is not in [0, 90)")).into());
     }
-    println!("material,theta_o_deg,r,g,b,standard_error");
+    outln!("material,theta_o_deg,r,g,b,standard_error");
     let mut series = Vec::new();
     for (label, model) in &materials {
         let mut points = Vec::new();
@@ -285,7 +285,7 @@ fn albedo(a: AlbedoArgs) -> Result<()> {
             let t = deg.to_radians();
             let wo = Vec3::new(t.sin(), 0.0, t.cos());
             let (m, err) = illum::brdf::directional_albedo(model, wo, a.samples, 5);
-            println!(
+            outln!(
                 "\"{}\",{deg},{:.6},{:.6},{:.6},{err:.2e}",
                 label.replace('"', "'"),
                 m[0],

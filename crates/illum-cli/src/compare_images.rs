@@ -111,9 +111,9 @@ pub fn run(args: Args) -> Result<()> {
         write_diff(&a, &b, args.diff_range, out)?;
     }
     if args.json {
-        println!("{}", to_json(&args, &c));
+        outln!("{}", to_json(&args, &c));
     } else {
-        print!("{}", to_text(&args, &c));
+        out!("{}", to_text(&args, &c));
     }
     if let Some(t) = args.tol {
         let worst = c

@@ -4,6 +4,29 @@
 //! unreadable images), 1 internal failure or, for `compare-images --tol`, a
 //! difference above the tolerance.
 
+/// `print!` to stdout that returns a write error (a full disk, say) from
+/// the function instead of panicking, as an `illum::Error` naming stdout.
+macro_rules! out {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        write!(std::io::stdout().lock(), $($arg)*).map_err(|reason| illum::Error::Io {
+            path: "stdout".into(),
+            reason,
+        })?
+    }};
+}
+
+/// `println!` as [`out!`] does it.
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout().lock(), $($arg)*).map_err(|reason| illum::Error::Io {
+            path: "stdout".into(),
+            reason,
+        })?
+    }};
+}
+
 mod args;
 mod bench;
 mod brdf;

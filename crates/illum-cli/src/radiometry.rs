@@ -174,15 +174,15 @@ impl Report {
         self.rows.push((key.to_owned(), value, unit, label.into()));
     }
 
-    fn print(&self, json: bool) {
+    fn print(&self, json: bool) -> anyhow::Result<()> {
         if json {
             let body: Vec<String> = self
                 .rows
                 .iter()
                 .map(|(k, v, _, _)| format!("  \"{k}\": {v:e}"))
                 .collect();
-            println!("{{\n{}\n}}", body.join(",\n"));
-            return;
+            outln!("{{\n{}\n}}", body.join(",\n"));
+            return Ok(());
         }
         let width = self
             .rows
@@ -191,11 +191,12 @@ impl Report {
             .max()
             .unwrap_or(0);
         for (_, v, unit, label) in &self.rows {
-            println!(
+            outln!(
                 "{}",
                 format!("{label:<width$}  {} {unit}", format_value(*v)).trim_end()
             );
         }
+        Ok(())
     }
 }
 
@@ -219,8 +220,7 @@ pub fn run(args: Args) -> Result<()> {
         Command::Irradiance(c) => irradiance_command(c, &mut r)?,
         Command::Figure(f) => return figure(&f),
     }
-    r.print(args.json);
-    Ok(())
+    r.print(args.json)
 }
 
 fn sun(a: &SunArgs, r: &mut Report, json: bool) -> Result<()> {
@@ -228,8 +228,8 @@ fn sun(a: &SunArgs, r: &mut Report, json: bool) -> Result<()> {
     let l = a.radiance;
     let cos_z = zenith.to_radians().cos();
     if !json {
-        println!("The sun example: E = L · Ω (course: cos θ = 1, sun in the zenith)");
-        println!(
+        outln!("The sun example: E = L · Ω (course: cos θ = 1, sun in the zenith)");
+        outln!(
             "L = {} W/(m² sr), R_sun = {} m, zenith angle θ = {zenith}°\n",
             format_value(l),
             format_value(a.radius)

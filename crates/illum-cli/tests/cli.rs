@@ -943,3 +943,42 @@ fn a_full_disk_is_an_error_for_every_image_and_figure_written() {
         );
     }
 }
+
+#[test]
+fn a_full_stdout_is_an_error_not_a_panic() {
+    if !Path::new("/dev/full").exists() {
+        return;
+    }
+    let dir = workdir("stdout");
+    let lambert = "model = \"lambert\"";
+    let runs: [&[&str]; 3] = [
+        &["radiometry", "sun"],
+        &[
+            "brdf",
+            "eval",
+            "--material",
+            lambert,
+            "--wi",
+            "0,0,1",
+            "--wo",
+            "0.6,0,0.8",
+        ],
+        &["brdf", "params"],
+    ];
+    for args in runs {
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let o = Command::new(env!("CARGO_BIN_EXE_illum"))
+            .args(args)
+            .current_dir(&*dir)
+            .stdout(full)
+            .output()
+            .expect("run illum");
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains("stdout: No space left"), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
