@@ -58,6 +58,20 @@ pub fn parse_choices<T: FromStr + VariantNames>(
     parse_names(flag, given, |s| s.parse().ok(), T::VARIANTS)
 }
 
+/// The most worker threads a command starts (more only cost time: a
+/// thousand took seconds to start on a 16 × 16 image).
+pub const MAX_THREADS: usize = 256;
+
+/// `--threads T`: 1..=MAX_THREADS.
+pub fn parse_threads(s: &str) -> Result<usize, String> {
+    match s.parse::<usize>() {
+        Ok(t) if (1..=MAX_THREADS).contains(&t) => Ok(t),
+        _ => Err(format!(
+            "expected a whole number of threads in 1..={MAX_THREADS}"
+        )),
+    }
+}
+
 /// `x,y,z`: three finite numbers.
 pub fn parse_triple(s: &str) -> Result<[f64; 3], String> {
     let v: Vec<f64> = s

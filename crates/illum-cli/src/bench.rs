@@ -50,7 +50,7 @@ pub struct RasterArgs {
     #[arg(long, default_value_t = 3)]
     warmup: u32,
     /// Threads (default: one per core).
-    #[arg(long)]
+    #[arg(long, value_parser = crate::args::parse_threads)]
     threads: Option<usize>,
     /// Write the last frame as an 8-bit PNG of the linear values clamped to
     /// [0, 1] (no gamma), as the peer's --out does.
@@ -79,7 +79,7 @@ pub struct BvhArgs {
     #[arg(long, default_value_t = 1080)]
     height: u32,
     /// Tracing threads; every case also runs with 1. Default: one per core.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::args::parse_threads)]
     threads: Option<usize>,
     /// Timed runs per case; the best is reported.
     #[arg(long, default_value_t = 3)]

@@ -73,7 +73,7 @@ pub struct Args {
     #[arg(long, value_name = "MODE")]
     interpolation: Option<String>,
     /// Worker threads; default: one per core. The image does not depend on it.
-    #[arg(long, value_name = "T")]
+    #[arg(long, value_name = "T", value_parser = crate::args::parse_threads)]
     threads: Option<usize>,
     /// Exposure in stops for PNG output: pixel values are scaled by 2^EV.
     #[arg(
@@ -161,9 +161,6 @@ fn output_path(args: &Args, scene: &Scene) -> PathBuf {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    if args.threads == Some(0) {
-        return Err(BadInput("--threads 0: need at least one thread".into()).into());
-    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads.unwrap_or(0))
         .build()

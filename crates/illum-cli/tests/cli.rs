@@ -229,6 +229,9 @@ fn missing_files_and_bad_arguments_exit_with_2() {
         &["render", "--res", "wide"],
         &["render", "--spp", "0"],
         &["render", "--threads", "0"],
+        // Thousands of threads took many seconds to start.
+        &["render", "--threads", "1000", "--res", "8x8"],
+        &["bench", "raster", "--threads", "100000"],
         &["render", "--res", "8x8", "-o", "out.jpeg"],
         &["render", "--exposure", "nan", "--res", "8x8"],
         &["frobnicate"],
