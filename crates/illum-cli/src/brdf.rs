@@ -3,7 +3,7 @@
 use std::f32::consts::FRAC_PI_2;
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use illum::brdf::{Brdf, Model};
 use illum::geometry::Vec3;
 use illum::params::Spec;
@@ -236,7 +236,13 @@ fn eval(a: EvalArgs) -> Result<()> {
 
 fn read_pairs(path: &Path) -> Result<Vec<(Vec3, Vec3)>> {
     let text =
-        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+        String::from_utf8(
+            illum::files::read_input(path).map_err(|reason| illum::Error::Io {
+                path: path.to_path_buf(),
+                reason,
+            })?,
+        )
+        .map_err(|_| BadInput(format!("{}: not UTF-8 text", path.display())))?;
     let mut out = Vec::new();
     for (n, line) in text.lines().enumerate() {
         let line = line.trim();

@@ -985,3 +985,35 @@ fn a_full_stdout_is_an_error_not_a_panic() {
         assert!(!err.contains("panicked"), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn a_device_named_as_a_file_is_refused_at_its_field() {
+    // /dev/zero as a mesh or a map was read until memory ran out.
+    if !Path::new("/dev/zero").exists() {
+        return;
+    }
+    let dir = workdir("devices");
+    let head = "[camera]\neye = [0, 1, 5]\nlook_at = [0, 0, 0]\nresolution = [8, 8]\n\
+                [[material]]\nname = \"m\"\nmodel = \"lambert\"\n";
+    for (tail, field) in [
+        (
+            "[[shape]]\ntype = \"mesh\"\nfile = \"/dev/zero\"\nmaterial = \"m\"\n",
+            "shape[0].file",
+        ),
+        (
+            "[[light]]\ntype = \"environment\"\nmap = \"/dev/urandom\"\n",
+            "light[0].map",
+        ),
+    ] {
+        std::fs::write(dir.join("s.toml"), format!("{head}{tail}")).unwrap();
+        let o = illum(&["render", "s.toml", "-o", "o.pfm"], &dir);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(
+            err.contains(field) && err.contains("not a regular file"),
+            "{err}"
+        );
+    }
+    let o = illum(&["render", "/dev/zero"], &dir);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}

@@ -23,6 +23,7 @@ pub mod accel;
 pub mod brdf;
 pub mod distribution;
 pub mod error;
+pub mod files;
 pub mod film;
 pub mod geometry;
 pub mod lanes;

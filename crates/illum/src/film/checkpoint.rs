@@ -65,13 +65,14 @@ pub fn write_checkpoint(
 /// Reads a checkpoint: the film and the identity it was written with.
 pub fn read_checkpoint(path: &Path) -> std::result::Result<(Film, String), String> {
     let bad = |m: String| format!("{}: {m}", path.display());
+    let bytes = crate::files::read_input(path).map_err(|e| bad(format!("cannot open: {e}")))?;
     let image = read()
         .no_deep_data()
         .largest_resolution_level()
         .all_channels()
         .first_valid_layer()
         .all_attributes()
-        .from_file(path)
+        .from_buffered(std::io::Cursor::new(bytes))
         .map_err(|e| bad(format!("cannot read the checkpoint: {e}")))?;
     let layer = &image.layer_data;
     let identity = layer

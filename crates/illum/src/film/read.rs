@@ -15,7 +15,8 @@ pub struct Image {
 
 /// Reads an `.exr` or `.pfm` file (by its extension); the error names the file.
 pub fn read_image(path: &Path) -> Result<Image, String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+    let bytes = crate::files::read_input(path)
+        .map_err(|e| format!("cannot open {}: {e}", path.display()))?;
     decode_image(&bytes, path).map_err(|e| format!("{}: {e}", path.display()))
 }
 

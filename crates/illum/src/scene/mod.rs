@@ -24,6 +24,7 @@ use glam::Vec3;
 use crate::accel::{Bvh, Primitive, Shape};
 use crate::brdf::Model;
 use crate::error::{Error, Result};
+use crate::files::read_input;
 use crate::geometry::{Disk, Mesh, Ray, Sphere, TriangleRef, barycentric_point, gamma};
 use crate::light::{AmbientLight, AreaLight, Emitter, Source};
 use crate::spectrum::Spectrum;
@@ -107,14 +108,17 @@ const DEFAULT_FILES: &[(&str, &[u8])] = &[(
 
 /// Loads a scene file. Meshes are found relative to the file's folder.
 pub fn load(path: &Path) -> Result<Scene> {
-    let text = std::fs::read_to_string(path).map_err(|reason| Error::Io {
+    let io = |reason| Error::Io {
         path: path.to_path_buf(),
         reason,
-    })?;
+    };
+    let bytes = read_input(path).map_err(io)?;
+    let text = String::from_utf8(bytes)
+        .map_err(|e| io(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))?;
     let dir = path.parent().unwrap_or(Path::new("."));
     parse::parse(&text, path, &|rel| {
         let p = dir.join(rel);
-        std::fs::read(&p).map_err(|e| format!("cannot open {}: {e}", p.display()))
+        read_input(&p).map_err(|e| format!("cannot open {}: {e}", p.display()))
     })
 }
 

@@ -14,7 +14,8 @@ use crate::geometry::Mesh;
 
 /// Loads an OBJ file; the error is a message for the scene's error report.
 pub fn load_obj(path: &Path) -> Result<Mesh, String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+    let bytes = crate::files::read_input(path)
+        .map_err(|e| format!("cannot open {}: {e}", path.display()))?;
     parse_obj(&bytes).map_err(|e| format!("{}: {e}", path.display()))
 }
 
