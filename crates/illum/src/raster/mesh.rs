@@ -158,22 +158,40 @@ pub fn smooth(mesh: &Mesh, cos_crease: f32) -> Mesh {
         smoothing: None,
     };
     let mut seen: HashMap<(u32, [u32; 3]), u32> = HashMap::new();
+    // The normal at vertex v for a face of smoothing group g and unit normal
+    // n depends on (v, g, n) only: computed once per such triple, so that a
+    // vertex shared by many faces of one plane costs its faces once, not
+    // once per face (a fan of 100,000 triangles, or 20,000 copies of one).
+    let mut normal_at: HashMap<(u32, u32, [u32; 3]), Vec3> = HashMap::new();
     for (t, tri) in indices.iter().enumerate() {
+        let group = mesh.smoothing.as_ref().map_or(u32::MAX, |g| g[t]);
         let corner = tri.map(|v| {
-            let around = &faces[start[v as usize]..start[v as usize + 1]];
-            let n = around
-                .iter()
-                .filter(|&&f| {
-                    let f = f as usize;
-                    let smooth = match &mesh.smoothing {
-                        None => true,
-                        Some(g) => f == t || (g[t] != 0 && g[f] == g[t]),
-                    };
-                    smooth && unit[f].dot(unit[t]) >= cos_crease
+            let angle = |f: usize| corner_angle(&mesh.positions, &indices[f], v);
+            let n = if group == 0 {
+                // Smoothing off: its own face alone (within the crease
+                // angle of itself, as the sum below would test it).
+                let own = if unit[t].dot(unit[t]) >= cos_crease {
+                    unit[t] * angle(t)
+                } else {
+                    Vec3::ZERO
+                };
+                (Vec3::ZERO + own).normalize_or_zero()
+            } else {
+                let key = (v, group, unit[t].to_array().map(f32::to_bits));
+                *normal_at.entry(key).or_insert_with(|| {
+                    let around = &faces[start[v as usize]..start[v as usize + 1]];
+                    around
+                        .iter()
+                        .map(|&f| f as usize)
+                        .filter(|&f| {
+                            let same = mesh.smoothing.as_ref().is_none_or(|g| g[f] == group);
+                            same && unit[f].dot(unit[t]) >= cos_crease
+                        })
+                        .map(|f| unit[f] * angle(f))
+                        .sum::<Vec3>()
+                        .normalize_or_zero()
                 })
-                .map(|&f| unit[f as usize] * corner_angle(&mesh.positions, &indices[f as usize], v))
-                .sum::<Vec3>()
-                .normalize_or_zero();
+            };
             *seen
                 .entry((v, n.to_array().map(f32::to_bits)))
                 .or_insert_with(|| {
@@ -325,6 +343,39 @@ mod tests {
         for (p, n) in round.positions.iter().zip(round.normals.as_ref().unwrap()) {
             let diagonal = (*p - Vec3::splat(0.5)).normalize();
             assert!((*n - diagonal).length() < 1e-6, "{p}: {n}");
+        }
+    }
+
+    #[test]
+    fn faces_in_one_plane_around_a_vertex_share_its_normal() {
+        // 5,000 copies of one triangle and a fan of 2,000 triangles in the
+        // plane z = 0 (both took time quadratic in the faces at a vertex):
+        // every vertex normal is the plane's, +z.
+        let tri = [Vec3::ZERO, Vec3::X, Vec3::Y];
+        let copies = Mesh {
+            positions: tri.to_vec(),
+            normals: None,
+            indices: vec![[0, 1, 2]; 5000],
+            polygons: None,
+            smoothing: None,
+        };
+        let n = 2000;
+        let rim = (0..n).map(|i| {
+            let a = std::f32::consts::TAU * i as f32 / n as f32;
+            Vec3::new(a.cos(), a.sin(), 0.0)
+        });
+        let fan = Mesh {
+            positions: std::iter::once(Vec3::ZERO).chain(rim).collect(),
+            normals: None,
+            indices: (0..n).map(|i| [0, 1 + i, 1 + (i + 1) % n]).collect(),
+            polygons: None,
+            smoothing: None,
+        };
+        for mesh in [copies, fan] {
+            let smooth = smooth(&mesh, 0.5);
+            let normals = smooth.normals.unwrap();
+            assert!(normals.iter().all(|n| (*n - Vec3::Z).length() < 1e-6));
+            assert_eq!(smooth.positions.len(), mesh.positions.len());
         }
     }
 
