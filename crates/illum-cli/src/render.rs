@@ -57,8 +57,10 @@ pub struct Args {
     /// Seconds between checkpoints.
     #[arg(long, value_name = "SECONDS", default_value_t = 60.0, value_parser = parse_seconds)]
     checkpoint_interval: f64,
-    /// Continue the render saved in FILE.exr by --checkpoint (same scene,
-    /// spp, seed and part): the result has the bits of an uninterrupted render.
+    /// Continue the render saved in FILE.exr by --checkpoint: the result has
+    /// the bits of an uninterrupted render. The checkpoint must be of the
+    /// same scene and settings (renderer, spp, seed, sampler, colour mode,
+    /// resolution, part; its fingerprint is checked), else exit 2.
     #[arg(long, value_name = "FILE.exr")]
     resume: Option<PathBuf>,
     /// Random numbers: independent or sobol (overrides [render] sampler).
@@ -209,11 +211,20 @@ fn render(args: &Args) -> Result<()> {
         time_limit: args.time_limit.map(Duration::from_secs_f64),
         interrupted: &crate::interrupt::requested,
     };
-    // What a checkpoint belongs to; a resume must match it.
-    let identity = format!(
-        "illum checkpoint spp={} seed={} part={}/{} res={w}x{h}",
-        scene.settings.spp, scene.settings.seed, part.index, part.count
-    );
+    // What a checkpoint belongs to; a resume must match it: the scene and
+    // every setting that changes the image (its fingerprint), and the part.
+    let identity = if args.resume.is_some() || args.checkpoint.is_some() {
+        format!(
+            "illum checkpoint spp={} seed={} part={}/{} res={w}x{h} scene={:016x}",
+            scene.settings.spp,
+            scene.settings.seed,
+            part.index,
+            part.count,
+            scene.fingerprint()
+        )
+    } else {
+        String::new()
+    };
     let resume = match &args.resume {
         Some(path) => {
             let (film, found) = film::read_checkpoint(path).map_err(BadInput)?;

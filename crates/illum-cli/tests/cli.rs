@@ -859,6 +859,25 @@ fn a_resumed_checkpoint_gives_the_bits_of_an_uninterrupted_render() {
     );
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("another render"), "{}", stderr(&o));
+    // So is a checkpoint of the same size, spp and seed but another scene,
+    // renderer, sampler or colour mode (they were resumed and exited 0).
+    let cornell = scenes_dir().join("cornell-box.toml");
+    let cornell = cornell.to_str().unwrap();
+    let same = [
+        "--res", "48x40", "--spp", "40", "--resume", "ck.exr", "-o", "c.exr",
+    ];
+    // (The checkpoint is the path tracer's, of the default scene.)
+    run(&[&["render", "--renderer", "path"][..], &same].concat());
+    for other in [
+        &[cornell, "--renderer", "path"][..],
+        &["--renderer", "direct"],
+        &["--renderer", "path", "--sampler", "sobol"],
+        &["--renderer", "path", "--spectral"],
+    ] {
+        let o = illum(&[&["render"][..], other, &same].concat(), &dir);
+        assert_eq!(o.status.code(), Some(2), "{other:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains("another render"), "{}", stderr(&o));
+    }
 }
 
 /// The bits of every pixel value of an EXR file.

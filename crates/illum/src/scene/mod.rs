@@ -98,6 +98,38 @@ pub struct Scene {
     first_face: Vec<u32>,
 }
 
+impl Scene {
+    /// A hash of everything that decides the image: the camera, the render
+    /// settings (but the output path), the materials, lights and objects
+    /// (64-bit FNV-1a of their debug form, which prints every number so
+    /// that it reads back exactly). A checkpoint records it, so that a
+    /// resume or a merge can refuse the parts of another render.
+    pub fn fingerprint(&self) -> u64 {
+        use std::fmt::Write as _;
+        struct Fnv(u64);
+        impl std::fmt::Write for Fnv {
+            fn write_str(&mut self, s: &str) -> std::fmt::Result {
+                for b in s.bytes() {
+                    self.0 = (self.0 ^ b as u64).wrapping_mul(0x0000_0100_0000_01B3);
+                }
+                Ok(())
+            }
+        }
+        let mut h = Fnv(0xCBF2_9CE4_8422_2325);
+        let settings = RenderSettings {
+            output: None,
+            ..self.settings.clone()
+        };
+        // Writing to a hash cannot fail.
+        let _ = write!(
+            h,
+            "{:?}{settings:?}{:?}{:?}{:?}{:?}",
+            self.camera, self.materials, self.lights, self.ambient, self.objects
+        );
+        h.0
+    }
+}
+
 /// The built-in default scene, shown by `illum render` without a file.
 pub const DEFAULT_SCENE: &str = include_str!("../../../../scenes/default.toml");
 /// Files the default scene refers to, embedded in the binary.
