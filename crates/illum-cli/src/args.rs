@@ -10,9 +10,14 @@ pub fn parse_pair(s: &str) -> Result<(u32, u32), String> {
         .split_once(['x', 'X'])
         .ok_or("expected AxB, e.g. 640x480")?;
     let n = |v: &str| {
-        v.trim()
-            .parse::<u32>()
-            .map_err(|_| format!("`{v}` is not a whole number"))
+        let v = v.trim();
+        v.parse::<u32>().map_err(|_| {
+            if !v.is_empty() && v.bytes().all(|b| b.is_ascii_digit()) {
+                format!("`{v}` is too large (at most {})", u32::MAX)
+            } else {
+                format!("`{v}` is not a whole number")
+            }
+        })
     };
     Ok((n(a)?, n(b)?))
 }
@@ -89,4 +94,19 @@ pub fn parse_triple(s: &str) -> Result<[f64; 3], String> {
         return Err("coordinates must be finite".into());
     }
     Ok([x, y, z])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_pair_too_large_says_so() {
+        assert_eq!(parse_pair("640x480"), Ok((640, 480)));
+        assert_eq!(
+            parse_pair("4294967296x1"),
+            Err("`4294967296` is too large (at most 4294967295)".into())
+        );
+        assert_eq!(parse_pair("ax1"), Err("`a` is not a whole number".into()));
+    }
 }
