@@ -20,7 +20,7 @@ pub use mesh::Mesh;
 pub use offset::{barycentric_point, gamma, offset_ray_origin};
 pub use ray::{Ray, TriangleRef};
 pub use sphere::Sphere;
-pub use transform::Transform;
+pub use transform::{DET_MIN, Transform};
 pub use triangle::{
     RayPrecomp, Triangle, TriangleHit, intersect_triangle, intersect_triangle_pair,
 };

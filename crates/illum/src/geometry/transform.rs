@@ -1,5 +1,8 @@
 use glam::{Mat3, Mat4, Vec3};
 
+/// The smallest |det M| of a transform: its inverse stays well within f32.
+pub const DET_MIN: f32 = 1e-15;
+
 /// An affine transform M = T · R · S (scale first, then rotate, then
 /// translate), with its inverse and the normal matrix (M⁻¹)ᵀ.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -20,10 +23,10 @@ impl Transform {
         normal: Mat3::IDENTITY,
     };
 
-    /// From a matrix; `None` if it is not invertible.
+    /// The matrix, if invertible: |det M| at least [`DET_MIN`] and finite.
     pub fn from_matrix(m: Mat4) -> Option<Self> {
         let det = m.determinant();
-        if !det.is_finite() || det.abs() < 1e-12 {
+        if !det.is_finite() || det.abs() < DET_MIN {
             return None;
         }
         let normal = Mat3::from_mat4(m).inverse().transpose();

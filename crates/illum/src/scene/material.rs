@@ -153,7 +153,7 @@ mod tests {
             (
                 "model = \"cook-torrance\"\nior = 1e-320",
                 "material[0].ior",
-                "(0, 10]",
+                "range of f32",
             ),
             (
                 "model = \"cook-torrance\"\nior = 1.5\nf0 = 0.04",

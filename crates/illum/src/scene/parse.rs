@@ -9,14 +9,14 @@ use strum::VariantNames;
 
 use super::ReadFile;
 use super::obj::parse_obj;
-use super::reader::{Field, SceneText, Table};
+use super::reader::{EXTENT, EXTENT_RULE, Field, SceneText, Table};
 use super::values::{locate, read};
 use super::{
     Camera, Geometry, MAX_LIGHT_SAMPLES, MAX_SPP, Object, RenderSettings, RendererKind, Scene,
 };
 use crate::error::Result;
 use crate::film::decode_image;
-use crate::geometry::{Disk, Mesh, Sphere, Transform};
+use crate::geometry::{DET_MIN, Disk, Mesh, Sphere, Transform};
 use crate::light::{AmbientLight, Declared, LIGHTS, Source as LightSource, light_spec};
 
 pub(super) fn parse(text: &str, file: &Path, read_file: ReadFile) -> Result<Scene> {
@@ -288,7 +288,7 @@ fn shape(t: &Table, materials: &HashMap<String, u32>, read_file: ReadFile) -> Re
         Some(f) => transform(&f.table()?)?,
         None => Transform::IDENTITY,
     };
-    let positive = |x: f64| x > 0.0;
+    let radius_in_range = |x: f64| (RADIUS_MIN..=EXTENT).contains(&x);
     let uniform_scale = || {
         transform.uniform_scale().ok_or_else(|| {
             transform_field
@@ -303,7 +303,7 @@ fn shape(t: &Table, materials: &HashMap<String, u32>, read_file: ReadFile) -> Re
             let center = t.get("center").map_or(Ok(Vec3::ZERO), |f| f.vec3())?;
             let radius = t
                 .require("radius")?
-                .number_where(positive, "the radius must be positive")?;
+                .number_where(radius_in_range, RADIUS_RULE)?;
             Geometry::Sphere(Sphere {
                 center: transform.point(center),
                 radius: radius * uniform_scale()?,
@@ -322,7 +322,7 @@ fn shape(t: &Table, materials: &HashMap<String, u32>, read_file: ReadFile) -> Re
             let normal = unit(&t.require("normal")?)?;
             let radius = t
                 .require("radius")?
-                .number_where(positive, "the radius must be positive")?;
+                .number_where(radius_in_range, RADIUS_RULE)?;
             Geometry::Disk(Disk {
                 center: transform.point(center),
                 normal: transform.normal(normal),
@@ -367,8 +367,54 @@ fn shape(t: &Table, materials: &HashMap<String, u32>, read_file: ReadFile) -> Re
             )));
         }
     };
+    within_extent(t, &geometry)?;
     Ok(Object { geometry, material })
 }
+
+/// `geometry`, placed in the world, within ±[`EXTENT`] and of a radius whose
+/// square is a normal f32 (so that no intersection test overflows, and no
+/// sphere shrinks to a point). Reported at the transform if there is one,
+/// else at the value that sets it.
+fn within_extent(t: &Table, geometry: &Geometry) -> Result<()> {
+    let at = |keys: &[&str], message: String| match keys
+        .iter()
+        .chain(&["transform"])
+        .rev()
+        .find_map(|k| t.get(k))
+    {
+        Some(f) => f.error(message),
+        None => t.src.error(t.span.clone(), &t.path, message),
+    };
+    let reach = |p: Vec3| p.abs().max_element();
+    let (centre, radius) = match geometry {
+        Geometry::Sphere(s) => (reach(s.center), Some(s.radius)),
+        Geometry::Disk(d) => (reach(d.center), Some(d.radius)),
+        Geometry::Mesh(m) => (
+            m.positions.iter().copied().map(reach).fold(0.0, f32::max),
+            None,
+        ),
+    };
+    if let Some(r) = radius.filter(|&r| !(RADIUS_MIN..=EXTENT).contains(&(r as f64))) {
+        return Err(at(
+            &["radius"],
+            format!("the radius in the world is {r:e}: {RADIUS_RULE}"),
+        ));
+    }
+    let reach = centre + radius.unwrap_or(0.0);
+    if !(..=EXTENT).contains(&(reach as f64)) {
+        return Err(at(
+            &["center", "corner", "min", "file"],
+            format!(
+                "the shape reaches {reach:e} from the origin, beyond ±{EXTENT:e}: {EXTENT_RULE}"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The smallest radius of a sphere or disk: its square is still a normal f32.
+const RADIUS_MIN: f64 = 1e-18;
+const RADIUS_RULE: &str = "the radius must be in [1e-18, 1e18]";
 
 fn transform(t: &Table) -> Result<Transform> {
     t.only(&["translate", "rotate", "scale"])?;
@@ -382,14 +428,18 @@ fn transform(t: &Table) -> Result<Transform> {
         },
         None => Vec3::ONE,
     };
+    // The determinant of T·R·S is sx·sy·sz: within these bounds the matrix
+    // and its inverse are finite f32s.
+    let det = scale.as_dvec3().element_product().abs();
+    if let Some(f) = scale_field.filter(|_| !(DET_MIN as f64..=1e36).contains(&det)) {
+        return Err(f.error(format!(
+            "|sx·sy·sz| = {:e} is out of range: it must be in [{DET_MIN:e}, 1e36], so that the transform is invertible",
+            det as f32
+        )));
+    }
     Transform::from_trs(translate, rotate, scale).ok_or_else(|| {
-        scale_field.map_or_else(
-            || {
-                t.src
-                    .error(t.span.clone(), &t.path, "the transform is not invertible")
-            },
-            |f| f.error("no scale factor may be zero"),
-        )
+        t.src
+            .error(t.span.clone(), &t.path, "the transform is not invertible")
     })
 }
 
@@ -613,6 +663,69 @@ material = "grey"
                 at == line || field == "shape[0].transform",
                 "{text}: line {at}"
             );
+        }
+    }
+
+    #[test]
+    fn numbers_beyond_f32_are_refused_at_their_value() {
+        // Finite as f64: they rendered black or were blamed on another key.
+        for (line, replacement, field) in [
+            (3, "eye = [0, 1, 1e39]", "camera.eye"),
+            (5, "fov = 1e-320", "camera.fov"),
+            (37, "radius = 1e308", "shape[0].radius"),
+            (37, "radius = 1e-320", "shape[0].radius"),
+            (44, "u = [1e39, 0, 0]", "shape[1].u"),
+            (
+                39,
+                "transform = { translate = [1, 0, 0], scale = 1e39 }",
+                "shape[0].transform.scale",
+            ),
+            (28, "intensity = [1e39, 20, 30]", "light[0].intensity"),
+        ] {
+            let (at, _, got, message) = error_with(line, replacement);
+            assert_eq!(
+                (at, got.as_str()),
+                (line, field),
+                "{replacement}: {message}"
+            );
+            assert!(message.contains("range of f32"), "{replacement}: {message}");
+        }
+    }
+
+    #[test]
+    fn scenes_beyond_the_extent_of_f32_squares_are_refused() {
+        // Their squared distances were ∞ in f32: black images, or another
+        // key blamed ("look_at must differ from eye").
+        for (line, replacement, field, what) in [
+            (3, "eye = [0, 1, 3e20]", "camera.eye", "beyond ±1e18"),
+            (
+                43,
+                "corner = [-1, 0, -2e18]",
+                "shape[1].corner",
+                "beyond ±1e18",
+            ),
+            (37, "radius = 1e20", "shape[0].radius", "[1e-18, 1e18]"),
+            (37, "radius = 1e-30", "shape[0].radius", "[1e-18, 1e18]"),
+            (
+                39,
+                "transform = { scale = [1e-8, 1e-8, 1] }",
+                "shape[0].transform.scale",
+                "[1e-15, 1e36]",
+            ),
+            (
+                53,
+                "transform = { translate = [0, 0, 1e18], scale = 1e11 }",
+                "shape[2].transform",
+                "reaches 1.00000026e18",
+            ),
+        ] {
+            let (at, _, got, message) = error_with(line, replacement);
+            assert_eq!(
+                (at, got.as_str()),
+                (line, field),
+                "{replacement}: {message}"
+            );
+            assert!(message.contains(what), "{replacement}: {message}");
         }
     }
 

@@ -15,6 +15,14 @@ use toml::de::{DeInteger, DeString, DeTable, DeValue};
 use crate::error::{Error, Result};
 use crate::spectrum::Rgb;
 
+/// How far from the origin a coordinate may lie, in scene units (metres):
+/// squared distances within a scene of this size stay finite in f32.
+pub const EXTENT: f64 = 1e18;
+
+/// Why [`EXTENT`] holds, for messages.
+pub const EXTENT_RULE: &str =
+    "coordinates must stay within it so that squared distances are finite in f32";
+
 /// The file being read: its name (for messages) and text (for line numbers).
 pub struct SceneText<'a> {
     pub file: &'a Path,
@@ -111,6 +119,13 @@ impl<'a> Field<'a> {
         if !x.is_finite() {
             return Err(self.error(format!("expected a finite number, found {x}")));
         }
+        // The renderers compute in f32: a value beyond its range would be
+        // ±∞ there, a tiny one 0 (or subnormal).
+        if x.abs() > f32::MAX as f64 || (x != 0.0 && x.abs() < f32::MIN_POSITIVE as f64) {
+            return Err(self.error(format!(
+                "{x:e} is outside the range of f32: a number must be 0 or of a size within [1.2e-38, 3.4e38]"
+            )));
+        }
         Ok(x)
     }
 
@@ -166,8 +181,13 @@ impl<'a> Field<'a> {
         Ok(out)
     }
 
+    /// Three numbers, each within ±[`EXTENT`].
     pub fn vec3(&self) -> Result<Vec3> {
-        self.numbers::<3>().map(Vec3::from)
+        let v = self.numbers::<3>()?;
+        if let Some(x) = v.iter().find(|x| x.abs() as f64 > EXTENT) {
+            return Err(self.error(format!("{x:e} is beyond ±{EXTENT:e}: {EXTENT_RULE}")));
+        }
+        Ok(Vec3::from(v))
     }
 
     /// A colour: `[r, g, b]` or one number for all three channels, each at

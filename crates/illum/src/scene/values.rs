@@ -68,13 +68,7 @@ fn value(f: &Field, name: &str, kind: &Kind) -> Result<Value> {
             }
             Value::Colour(c)
         }
-        Kind::Vector => {
-            let v = f.vec3()?;
-            if !v.is_finite() {
-                return Err(f.error("each component must be within f32's range (±3.4e38)"));
-            }
-            Value::Vector(v.as_dvec3().to_array())
-        }
+        Kind::Vector => Value::Vector(f.vec3()?.as_dvec3().to_array()),
         Kind::Triple(i) => {
             let xs = f.numbers::<3>()?;
             if let Some(&x) = xs.iter().find(|&&x| !i.contains(x as f64)) {
