@@ -77,6 +77,15 @@ pub fn parse_threads(s: &str) -> Result<usize, String> {
     }
 }
 
+/// A radiometric magnitude (a radiance, an intensity): finite and at least 0.
+pub fn parse_magnitude(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(x) if x.is_finite() && x >= 0.0 => Ok(x),
+        Ok(x) => Err(format!("{x}: must be a finite number of at least 0")),
+        Err(_) => Err(format!("`{s}` is not a number")),
+    }
+}
+
 /// `x,y,z`: three finite numbers.
 pub fn parse_triple(s: &str) -> Result<[f64; 3], String> {
     let v: Vec<f64> = s

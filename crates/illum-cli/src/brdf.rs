@@ -91,10 +91,12 @@ impl Materials {
         let mut out = Vec::new();
         for (i, m) in self.inline.iter().enumerate() {
             let mat = scene::parse_material(m, Path::new(&format!("--material #{}", i + 1)))?;
-            out.push((
-                m.trim().trim_matches(['{', '}']).trim().to_owned(),
-                mat.model,
-            ));
+            // Labelled by its name if it has one, else by its keys.
+            let label = match mat.name.as_str() {
+                "(inline)" => m.trim().trim_matches(['{', '}']).trim().to_owned(),
+                name => name.to_owned(),
+            };
+            out.push((label, mat.model));
         }
         if let Some(path) = &self.scene {
             let s = scene::load(path)?;
@@ -170,11 +172,15 @@ pub struct PlotArgs {
     output: PathBuf,
 }
 
+/// `x,y,z` of any finite size, normalized (in f64, after dividing by the
+/// largest component, so that neither 1e308 nor 1e-320 loses it).
 fn parse_direction(s: &str) -> Result<Vec3, String> {
-    let [x, y, z] = crate::args::parse_triple(s)?;
-    Vec3::new(x as f32, y as f32, z as f32)
-        .try_normalize()
-        .ok_or_else(|| "a direction must not be zero".into())
+    let v = glam::DVec3::from(crate::args::parse_triple(s)?);
+    let largest = v.abs().max_element();
+    if largest == 0.0 {
+        return Err("a direction must not be zero".into());
+    }
+    Ok((v / largest).normalize().as_vec3())
 }
 
 pub fn run(cmd: Command) -> Result<()> {
@@ -235,14 +241,7 @@ fn eval(a: EvalArgs) -> Result<()> {
 }
 
 fn read_pairs(path: &Path) -> Result<Vec<(Vec3, Vec3)>> {
-    let text =
-        String::from_utf8(
-            illum::files::read_input(path).map_err(|reason| illum::Error::Io {
-                path: path.to_path_buf(),
-                reason,
-            })?,
-        )
-        .map_err(|_| BadInput(format!("{}: not UTF-8 text", path.display())))?;
+    let text = illum::files::read_text(path)?;
     let mut out = Vec::new();
     for (n, line) in text.lines().enumerate() {
         let line = line.trim();

@@ -8,6 +8,7 @@ use anyhow::Result;
 use glam::DVec3;
 use illum::radiometry::{irradiance, solid_angle};
 
+use crate::args::parse_magnitude;
 use crate::plot::{Chart, Series};
 
 #[derive(clap::Args)]
@@ -36,7 +37,7 @@ enum Command {
 #[derive(clap::Args)]
 struct SunArgs {
     /// Radiance of the sun's surface L [W/(m² sr)].
-    #[arg(long, default_value_t = 2.05e7)]
+    #[arg(long, value_parser = parse_magnitude, default_value_t = 2.05e7)]
     radiance: f64,
     /// Radius of the sun R [m].
     #[arg(long, default_value_t = 6.957e8)]
@@ -97,12 +98,12 @@ enum SolidAngle {
 enum Irradiance {
     /// A uniform sky of radiance L over the whole hemisphere: E = π L.
     Sky {
-        #[arg(long)]
+        #[arg(long, value_parser = parse_magnitude)]
         radiance: f64,
     },
     /// A uniform disk of radiance L and angular radius θ on the normal: E = π L sin² θ.
     Disk {
-        #[arg(long)]
+        #[arg(long, value_parser = parse_magnitude)]
         radiance: f64,
         /// Angular radius θ [degrees].
         #[arg(long)]
@@ -110,7 +111,7 @@ enum Irradiance {
     },
     /// A uniform sphere of radiance L, radius R, centre at distance d on the normal: E = π L (R/d)².
     Sphere {
-        #[arg(long)]
+        #[arg(long, value_parser = parse_magnitude)]
         radiance: f64,
         #[arg(long)]
         radius: f64,
@@ -119,7 +120,7 @@ enum Irradiance {
     },
     /// A uniform rectangle a × b parallel to the surface at height h, one corner on the normal.
     Rectangle {
-        #[arg(long)]
+        #[arg(long, value_parser = parse_magnitude)]
         radiance: f64,
         #[arg(long)]
         width: f64,
@@ -131,7 +132,7 @@ enum Irradiance {
     /// A point source of intensity I at distance d, at angle θ from the normal: E = I cos θ / d².
     Point {
         /// Intensity I [W/sr].
-        #[arg(long)]
+        #[arg(long, value_parser = parse_magnitude)]
         intensity: f64,
         #[arg(long)]
         distance: f64,

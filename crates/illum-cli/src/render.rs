@@ -206,6 +206,15 @@ fn render(args: &Args) -> Result<()> {
         ))
         .into());
     }
+    if let Some(path) = &args.checkpoint
+        && film::extension(path).as_deref() != Some("exr")
+    {
+        return Err(BadInput(format!(
+            "{}: --checkpoint writes OpenEXR: the file must end in .exr",
+            path.display()
+        ))
+        .into());
+    }
     let part = args.tile.unwrap_or(Part::WHOLE);
     let stop = Stop {
         time_limit: args.time_limit.map(Duration::from_secs_f64),

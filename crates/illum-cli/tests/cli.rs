@@ -1036,3 +1036,73 @@ fn a_device_named_as_a_file_is_refused_at_its_field() {
     let o = illum(&["render", "/dev/zero"], &dir);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
+
+#[test]
+fn messages_say_what_is_wrong_and_where() {
+    let dir = workdir("messages");
+    // Invalid UTF-8: its line and column (there were none).
+    std::fs::write(dir.join("latin1.toml"), b"[camera]\n# caf\xe9\n").unwrap();
+    // More data than the header declares (it was accepted).
+    let mut pfm = b"PF\n1 1\n-1\n".to_vec();
+    pfm.extend([1f32, 2.0, 3.0, 4.0].iter().flat_map(|v| v.to_le_bytes()));
+    std::fs::write(dir.join("long.pfm"), pfm).unwrap();
+    let lambert = "model = \"lambert\", reflectance = 0.5";
+    for (args, want) in [
+        (
+            &["render", "latin1.toml"][..],
+            "latin1.toml:2:6: (encoding)",
+        ),
+        (
+            &["compare-images", "long.pfm", "long.pfm"],
+            "longer than its header",
+        ),
+        // Negative radiance gave a negative irradiance.
+        (&["radiometry", "sun", "--radiance=-1"], "at least 0"),
+        // EXR bytes were written into a .png.
+        (
+            &[
+                "render",
+                "--res",
+                "4x4",
+                "--spp",
+                "1",
+                "--checkpoint",
+                "c.png",
+            ],
+            "must end in .exr",
+        ),
+    ] {
+        let o = illum(args, &dir);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(want), "{args:?}: {}", stderr(&o));
+    }
+    assert!(!dir.join("c.png").exists());
+    // A direction of huge components is a direction ("must not be zero"
+    // before), and a material may have a name (a "duplicate key" before).
+    for wi in ["1e308,0,1e308", "1e-320,0,1e-320"] {
+        let o = illum(
+            &[
+                "brdf",
+                "eval",
+                "--material",
+                &format!("name = \"matte\", {lambert}"),
+                "--wi",
+                wi,
+                "--wo",
+                "0,0,1",
+            ],
+            &dir,
+        );
+        assert!(o.status.success(), "{wi}: {}", stderr(&o));
+        let f: f32 = stdout(&o)
+            .lines()
+            .nth(1)
+            .unwrap()
+            .split(',')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap();
+        assert!((f - 0.5 / std::f32::consts::PI).abs() < 1e-6, "{wi}: {f}");
+    }
+}

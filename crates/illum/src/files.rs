@@ -35,6 +35,43 @@ pub fn read_input(path: &Path) -> std::io::Result<Vec<u8>> {
     Ok(bytes)
 }
 
+/// The text of the file at `path` ([`read_input`]), which must be UTF-8:
+/// an error at the line and column of the first byte that is not.
+pub fn read_text(path: &Path) -> crate::Result<String> {
+    let bytes = read_input(path).map_err(|reason| crate::Error::Io {
+        path: path.to_path_buf(),
+        reason,
+    })?;
+    String::from_utf8(bytes).map_err(|e| {
+        let bytes = e.as_bytes();
+        let at = e.utf8_error().valid_up_to();
+        let before = std::str::from_utf8(&bytes[..at]).expect("valid up to `at`");
+        let (line, column) = line_column(before, at);
+        crate::Error::Scene {
+            file: path.to_path_buf(),
+            line,
+            column,
+            field: "(encoding)".into(),
+            message: format!(
+                "byte 0x{:02x} is not UTF-8: the file must be UTF-8 text",
+                bytes[at]
+            ),
+        }
+    })
+}
+
+/// 1-based line and column (in characters) of byte `offset` of `text`.
+pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let mut end = offset.min(text.len());
+    while !text.is_char_boundary(end) {
+        end -= 1;
+    }
+    let before = &text[..end];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    (line, column)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

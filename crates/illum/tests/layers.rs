@@ -9,8 +9,8 @@ use std::path::{Path, PathBuf};
 /// The layers, lowest first. `Error` and `Result` are the crate root's
 /// re-exports of `error`.
 const LAYERS: &[&[&str]] = &[
-    &["error", "Error", "Result", "files", "stats"],
-    &["lanes", "sampling", "spectrum"],
+    &["error", "Error", "Result", "stats"],
+    &["files", "lanes", "sampling", "spectrum"],
     &["geometry", "distribution", "params"],
     &["film", "radiometry"],
     &["brdf", "light"],

@@ -109,9 +109,14 @@ pub fn decode_pfm(bytes: &[u8]) -> Result<Image, String> {
         .checked_mul(height)
         .and_then(|n| n.checked_mul(channels))
         .ok_or("bad PFM header: image too large")?;
-    if data.len() < 4 * count {
+    if data.len() != 4 * count {
+        let what = if data.len() < 4 * count {
+            "truncated PFM data"
+        } else {
+            "PFM data longer than its header declares"
+        };
         return Err(format!(
-            "truncated PFM data: {width}x{height}x{channels} floats need {} bytes, found {}",
+            "{what}: {width}x{height}x{channels} floats need {} bytes, found {}",
             4 * count,
             data.len()
         ));

@@ -24,7 +24,7 @@ use glam::Vec3;
 use crate::accel::{Bvh, Primitive, Shape};
 use crate::brdf::Model;
 use crate::error::{Error, Result};
-use crate::files::read_input;
+use crate::files::{read_input, read_text};
 use crate::geometry::{Disk, Mesh, Ray, Sphere, TriangleRef, barycentric_point, gamma};
 use crate::light::{AmbientLight, AreaLight, Emitter, Source};
 use crate::spectrum::Spectrum;
@@ -140,13 +140,7 @@ const DEFAULT_FILES: &[(&str, &[u8])] = &[(
 
 /// Loads a scene file. Meshes are found relative to the file's folder.
 pub fn load(path: &Path) -> Result<Scene> {
-    let io = |reason| Error::Io {
-        path: path.to_path_buf(),
-        reason,
-    };
-    let bytes = read_input(path).map_err(io)?;
-    let text = String::from_utf8(bytes)
-        .map_err(|e| io(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))?;
+    let text = read_text(path)?;
     let dir = path.parent().unwrap_or(Path::new("."));
     parse::parse(&text, path, &|rel| {
         let p = dir.join(rel);
@@ -181,43 +175,55 @@ pub fn parse_str(text: &str, file: &Path, read_file: ReadFile) -> Result<Scene> 
 
 /// Reads one material from the keys of a `[[material]]` table written
 /// inline, e.g. `model = "cook-torrance", conductor = "Cu", roughness = 0.2`
-/// (braces optional; `name` not needed). `origin` names it in errors, whose
-/// columns count from the start of the snippet.
+/// (braces optional; `name` optional, "(inline)" if not given). `origin`
+/// names it in errors, whose columns count from the start of the snippet.
 pub fn parse_material(snippet: &str, origin: &Path) -> Result<Material> {
     let body = snippet.trim();
     let body = body
         .strip_prefix('{')
         .and_then(|b| b.strip_suffix('}'))
         .unwrap_or(body);
-    let prefix = "material = [{ name = \"(inline)\", ";
-    let text = format!("{prefix}{body} }}]");
-    let shift = |e: Error| match e {
-        Error::Scene {
-            file,
-            line,
-            column,
-            field,
-            message,
-        } => Error::Scene {
-            file,
-            line,
-            column: column.saturating_sub(prefix.chars().count()).max(1),
-            field: field.replacen("material[0]", "material", 1),
-            message,
-        },
-        e => e,
+    // The material, or None if the snippet and `prefix` give no name.
+    let read_with = |prefix: &str| -> Result<Option<Material>> {
+        let text = format!("{prefix}{body} }}]");
+        let shift = |e: Error| match e {
+            Error::Scene {
+                file,
+                line,
+                column,
+                field,
+                message,
+            } => Error::Scene {
+                file,
+                line,
+                column: column.saturating_sub(prefix.chars().count()).max(1),
+                field: field.replacen("material[0]", "material", 1),
+                message,
+            },
+            e => e,
+        };
+        let src = reader::SceneText {
+            file: origin,
+            text: &text,
+        };
+        let root = src.parse().map_err(shift)?;
+        let top = reader::Table::new(&src, String::new(), root.span(), root.get_ref());
+        let tables = top
+            .require("material")
+            .and_then(|f| f.tables())
+            .map_err(shift)?;
+        let Some(name) = tables[0].get("name") else {
+            return Ok(None);
+        };
+        let name = name.str().map_err(shift)?.to_owned();
+        material::material(&tables[0], name)
+            .map(Some)
+            .map_err(shift)
     };
-    let src = reader::SceneText {
-        file: origin,
-        text: &text,
-    };
-    let root = src.parse().map_err(shift)?;
-    let top = reader::Table::new(&src, String::new(), root.span(), root.get_ref());
-    let tables = top
-        .require("material")
-        .and_then(|f| f.tables())
-        .map_err(shift)?;
-    material::material(&tables[0], "(inline)".into()).map_err(shift)
+    match read_with("material = [{ ")? {
+        Some(m) => Ok(m),
+        None => Ok(read_with("material = [{ name = \"(inline)\", ")?.expect("named")),
+    }
 }
 
 impl Scene {

@@ -40,10 +40,7 @@ impl<'a> SceneText<'a> {
 
     /// 1-based line and column (in characters) of a byte offset.
     pub fn line_column(&self, offset: usize) -> (usize, usize) {
-        let before = &self.text[..offset.min(self.text.len())];
-        let line = before.matches('\n').count() + 1;
-        let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-        (line, column)
+        crate::files::line_column(self.text, offset)
     }
 
     pub fn error(&self, span: Range<usize>, field: &str, message: impl Into<String>) -> Error {
