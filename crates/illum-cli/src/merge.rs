@@ -1,6 +1,7 @@
 //! `illum merge PART... -o OUT`: assembles the parts that `illum render
 //! --tile I/N` wrote into one image, bit-identical to a single render.
-//! Every part must be there exactly once, all of one image size and N.
+//! Every part must be there exactly once, all of one image size and N, and
+//! of one render (the scene's fingerprint, in each part's layer name).
 
 use std::path::PathBuf;
 
@@ -8,7 +9,7 @@ use anyhow::Result;
 
 use crate::BadInput;
 use illum::film::Part;
-use illum::film::{self, Film, Image, OutputOptions, PART_PREFIX};
+use illum::film::{self, Film, Image, OutputOptions};
 use illum::spectrum::Rgb;
 
 #[derive(clap::Args)]
@@ -22,36 +23,28 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let mut parts: Vec<(Part, Image, &PathBuf)> = Vec::new();
+    let mut parts: Vec<(Part, u64, Image, &PathBuf)> = Vec::new();
     for path in &args.parts {
         let img = film::read_image(path).map_err(BadInput)?;
-        let part = img
+        let (part, render) = img
             .name
             .as_deref()
-            .and_then(|n| n.strip_prefix(PART_PREFIX))
-            .and_then(|n| n.split_once('/'))
-            .and_then(|(i, n)| {
-                Some(Part {
-                    index: i.parse().ok()?,
-                    count: n.parse().ok()?,
-                })
-            })
-            .filter(|p| p.count > 0 && p.index < p.count)
+            .and_then(Part::from_layer_name)
             .ok_or_else(|| {
                 BadInput(format!(
                     "{}: not a part written by illum render --tile",
                     path.display()
                 ))
             })?;
-        parts.push((part, img, path));
+        parts.push((part, render, img, path));
     }
-    let (first, img0, path0) = &parts[0];
+    let (first, render0, img0, path0) = &parts[0];
     let (w, h, n) = (img0.width, img0.height, first.count);
     let mut seen = vec![None::<&PathBuf>; n as usize];
-    for (p, img, path) in &parts {
-        if p.count != n || (img.width, img.height) != (w, h) {
+    for (p, render, img, path) in &parts {
+        if p.count != n || (img.width, img.height) != (w, h) || render != render0 {
             return Err(BadInput(format!(
-                "{}: part {}/{} of a {}x{} image does not go with {} (part {}/{} of {w}x{h})",
+                "{}: part {}/{} of a {}x{} image of render {render:016x} does not go with {} (part {}/{} of {w}x{h} of render {render0:016x}): the parts must come from one scene and the same settings",
                 path.display(),
                 p.index,
                 p.count,
@@ -77,7 +70,7 @@ pub fn run(args: Args) -> Result<()> {
         return Err(BadInput(format!("part {missing}/{n} is missing")).into());
     }
     let mut merged = Film::new(w as u32, h as u32);
-    for (p, img, _) in &parts {
+    for (p, _, img, _) in &parts {
         let (y0, y1) = p.rows(h as u32);
         for y in y0..y1 {
             for x in 0..w as u32 {

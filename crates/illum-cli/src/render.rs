@@ -277,7 +277,7 @@ fn render(args: &Args) -> Result<()> {
     bar.finish_and_clear();
 
     match args.tile {
-        Some(part) => film::write_part(&film, &out, part)?,
+        Some(part) => film::write_part(&film, &out, part, scene.fingerprint())?,
         None => film::write(
             &film,
             &out,

@@ -811,6 +811,43 @@ fn parts_rendered_by_separate_processes_merge_to_the_same_bits() {
     assert!(stderr(&o).contains("part 2/3 is missing"), "{}", stderr(&o));
     let o = illum(&["render", "--tile", "3/3", "-o", "x.exr"], &dir);
     assert_eq!(o.status.code(), Some(2));
+    // A part of another render (here another seed) was merged in.
+    let o = illum(
+        &[
+            "render",
+            "--renderer",
+            "path",
+            "--res",
+            "40x70",
+            "--spp",
+            "2",
+            "--seed",
+            "1",
+            "--tile",
+            "1/3",
+            "-o",
+            "other1.exr",
+        ],
+        &dir,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = illum(
+        &[
+            "merge",
+            "part0.exr",
+            "other1.exr",
+            "part2.exr",
+            "-o",
+            "m.exr",
+        ],
+        &dir,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("other1.exr: part 1/3") && stderr(&o).contains("one scene"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]

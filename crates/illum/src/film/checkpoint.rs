@@ -66,6 +66,11 @@ pub fn write_checkpoint(
 pub fn read_checkpoint(path: &Path) -> std::result::Result<(Film, String), String> {
     let bad = |m: String| format!("{}: {m}", path.display());
     let bytes = crate::files::read_input(path).map_err(|e| bad(format!("cannot open: {e}")))?;
+    decode_checkpoint(bytes).map_err(bad)
+}
+
+/// A checkpoint from the bytes of its file.
+pub fn decode_checkpoint(bytes: Vec<u8>) -> std::result::Result<(Film, String), String> {
     let image = read()
         .no_deep_data()
         .largest_resolution_level()
@@ -73,27 +78,29 @@ pub fn read_checkpoint(path: &Path) -> std::result::Result<(Film, String), Strin
         .first_valid_layer()
         .all_attributes()
         .from_buffered(std::io::Cursor::new(bytes))
-        .map_err(|e| bad(format!("cannot read the checkpoint: {e}")))?;
+        .map_err(|e| format!("cannot read the checkpoint: {e}"))?;
     let layer = &image.layer_data;
     let identity = layer
         .attributes
         .layer_name
         .as_ref()
         .map(|t| t.to_string())
-        .ok_or_else(|| bad("not a checkpoint (no identity)".into()))?;
+        .ok_or_else(|| "not a checkpoint (no identity)".to_string())?;
+    let (w, h) = (layer.size.width() as u32, layer.size.height() as u32);
+    let pixels = w as usize * h as usize;
     let channel = |name: &str| -> std::result::Result<Vec<f32>, String> {
         let c = layer
             .channel_data
             .list
             .iter()
             .find(|c| c.name.to_string() == name)
-            .ok_or_else(|| bad(format!("not a checkpoint (no channel {name})")))?;
+            .ok_or_else(|| format!("not a checkpoint (no channel {name})"))?;
         match &c.sample_data {
-            FlatSamples::F32(v) => Ok(v.clone()),
-            _ => Err(bad(format!("channel {name} is not 32-bit float"))),
+            FlatSamples::F32(v) if v.len() == pixels => Ok(v.clone()),
+            FlatSamples::F32(_) => Err(format!("channel {name} is not one sample per pixel")),
+            _ => Err(format!("channel {name} is not 32-bit float")),
         }
     };
-    let (w, h) = (layer.size.width() as u32, layer.size.height() as u32);
     let mut film = Film::new(w, h);
     let sums: Vec<Vec<f32>> = SUM
         .iter()
@@ -102,14 +109,27 @@ pub fn read_checkpoint(path: &Path) -> std::result::Result<(Film, String), Strin
     for (i, sum) in film.sum.iter_mut().enumerate() {
         for (c, s) in sum.iter_mut().enumerate() {
             *s = sums[3 * c][i] as f64 + sums[3 * c + 1][i] as f64 + sums[3 * c + 2][i] as f64;
+            if !s.is_finite() {
+                return Err(format!("pixel {i}: a non-finite sum of samples"));
+            }
         }
     }
     let (count, taken) = (channel("count")?, channel("taken")?);
+    // Whole numbers, exact in f32.
+    let whole = |i: usize, x: f32| {
+        if (0.0..=16_777_216.0).contains(&x) && x.fract() == 0.0 {
+            Ok(x as u32)
+        } else {
+            Err(format!(
+                "pixel {i}: a sample count of {x} (not a whole number in 0..=2^24)"
+            ))
+        }
+    };
     for i in 0..film.sum.len() {
-        film.count[i] = count[i] as u32;
-        film.taken[i] = taken[i] as u32;
+        film.count[i] = whole(i, count[i])?;
+        film.taken[i] = whole(i, taken[i])?;
         if film.count[i] > film.taken[i] {
-            return Err(bad("inconsistent sample counts".into()));
+            return Err(format!("pixel {i}: inconsistent sample counts"));
         }
         film.rejected += (film.taken[i] - film.count[i]) as u64;
     }
@@ -140,5 +160,27 @@ mod tests {
         std::fs::remove_file(&path).unwrap();
         assert_eq!(identity, "illum checkpoint spp=4 seed=1");
         assert_eq!(back, film, "sums, counts and samples taken, bit for bit");
+    }
+
+    #[test]
+    fn a_checkpoint_that_no_render_could_write_is_refused() {
+        let path = std::env::temp_dir().join(format!("illum-ck-bad-{}.exr", std::process::id()));
+        let decoded = |film: &Film| {
+            write_checkpoint(film, &path, "id").unwrap();
+            let bytes = std::fs::read(&path).unwrap();
+            std::fs::remove_file(&path).unwrap();
+            decode_checkpoint(bytes).map(|_| ()).unwrap_err()
+        };
+        // A sum of ∞ would be an infinite pixel of the resumed image.
+        let mut film = Film::new(2, 2);
+        film.sum[3][1] = f64::INFINITY;
+        assert!(decoded(&film).contains("pixel 3: a non-finite sum"));
+        // 2^25 samples are not exact in the f32 channel.
+        let mut film = Film::new(2, 2);
+        film.taken[1] = 1 << 25;
+        assert!(decoded(&film).contains("pixel 1: a sample count of 33554432"));
+        film.taken[1] = 0;
+        film.count[1] = 2;
+        assert!(decoded(&film).contains("pixel 1: inconsistent"));
     }
 }

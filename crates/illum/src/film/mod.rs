@@ -9,13 +9,11 @@ mod part;
 mod read;
 mod write;
 
-pub use checkpoint::{read_checkpoint, write_checkpoint};
+pub use checkpoint::{decode_checkpoint, read_checkpoint, write_checkpoint};
 pub use part::{Part, TILE};
 
 pub use read::{Image, decode_exr, decode_image, decode_pfm, extension, read_image};
-pub use write::{
-    OutputOptions, PART_PREFIX, encode_8bit, encode_png, write, write_bytes, write_part,
-};
+pub use write::{OutputOptions, encode_8bit, encode_png, write, write_bytes, write_part};
 
 use crate::spectrum::Rgb;
 
@@ -124,6 +122,11 @@ impl Film {
     /// All samples taken, rejected ones included.
     pub fn taken_total(&self) -> u64 {
         self.taken.iter().map(|&t| t as u64).sum()
+    }
+
+    /// The most samples taken at one pixel, rejected ones included.
+    pub fn taken_max(&self) -> u32 {
+        self.taken.iter().copied().max().unwrap_or(0)
     }
 
     /// The samples taken at pixel (x, y), rejected ones included.

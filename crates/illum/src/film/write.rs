@@ -138,13 +138,12 @@ fn write_exr_named(film: &Film, pixels: &[Rgb], path: &Path, name: Option<&str>)
 
 /// Writes part `part` of a film (see [`Part`]) as an EXR
 /// whose layer name records the part ("illum part I/N"), for `merge`.
-pub fn write_part(film: &Film, path: &Path, part: Part) -> Result<()> {
+pub fn write_part(film: &Film, path: &Path, part: Part, render: u64) -> Result<()> {
     let err = image_error(path);
     if extension(path).as_deref() != Some("exr") {
         return Err(err("a part of an image is written as .exr".into()));
     }
-    let name = format!("{PART_PREFIX}{}/{}", part.index, part.count);
-    write_exr_named(film, &film.pixels(), path, Some(&name))
+    write_exr_named(film, &film.pixels(), path, Some(&part.layer_name(render)))
 }
 
 /// The error for a message about writing the image at `path`.
@@ -154,9 +153,6 @@ fn image_error(path: &Path) -> impl Fn(String) -> Error + '_ {
         message,
     }
 }
-
-/// The layer-name prefix of a part file.
-pub const PART_PREFIX: &str = "illum part ";
 
 fn write_pfm(film: &Film, pixels: &[Rgb], path: &Path) -> Result<()> {
     let mut out = Vec::with_capacity(32 + pixels.len() * 12);

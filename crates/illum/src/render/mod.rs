@@ -145,6 +145,27 @@ pub fn render_progressive(
     options: &Progressive,
     progress: &(dyn Fn(u64, u64) + Sync),
 ) -> Result<(Film, RenderStats)> {
+    if let Some(film) = options.resume {
+        let (w, h) = (scene.camera.width, scene.camera.height);
+        if (film.width, film.height) != (w, h) {
+            return Err(Error::invalid(
+                "resume",
+                format!(
+                    "the film is {}x{}, the image {w}x{h}",
+                    film.width, film.height
+                ),
+            ));
+        }
+        if film.taken_max() > scene.settings.spp {
+            return Err(Error::invalid(
+                "resume",
+                format!(
+                    "the film has more samples in a pixel than the {} spp",
+                    scene.settings.spp
+                ),
+            ));
+        }
+    }
     match Renderer::of(scene) {
         Renderer::Raster => render_frame(scene, options, progress),
         renderer => Ok(progressive::render_tiles(
@@ -301,6 +322,36 @@ mod tests {
             mean(&one),
             mean(&rgb)
         );
+    }
+
+    #[test]
+    fn a_resumed_film_must_fit_the_image_and_its_spp() {
+        let mut scene = default_scene().unwrap();
+        scene.camera = scene.camera.with_resolution(8, 4).unwrap();
+        scene.settings.spp = 2;
+        let resume = |film: &Film| {
+            let options = Progressive {
+                resume: Some(film),
+                ..Progressive::default()
+            };
+            render_progressive(&scene, &options, &|_, _| {}).map(|_| ())
+        };
+        // A smaller film was cropped out of its bounds.
+        let e = resume(&Film::new(4, 4)).unwrap_err().to_string();
+        assert!(e.contains("the film is 4x4, the image 8x4"), "{e}");
+        let (three, _) = {
+            let mut s = scene.clone();
+            s.settings.spp = 3;
+            render(&s, &|_, _| {}).unwrap()
+        };
+        let e = resume(&three).unwrap_err().to_string();
+        assert!(e.contains("more samples in a pixel than the 2 spp"), "{e}");
+        let (one, _) = {
+            let mut s = scene.clone();
+            s.settings.spp = 1;
+            render(&s, &|_, _| {}).unwrap()
+        };
+        assert!(resume(&one).is_ok());
     }
 
     #[test]
