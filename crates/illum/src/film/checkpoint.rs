@@ -71,6 +71,7 @@ pub fn read_checkpoint(path: &Path) -> std::result::Result<(Film, String), Strin
 
 /// A checkpoint from the bytes of its file.
 pub fn decode_checkpoint(bytes: Vec<u8>) -> std::result::Result<(Film, String), String> {
+    super::read::check_exr_size(&bytes)?;
     let image = read()
         .no_deep_data()
         .largest_resolution_level()

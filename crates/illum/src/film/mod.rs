@@ -12,7 +12,9 @@ mod write;
 pub use checkpoint::{decode_checkpoint, read_checkpoint, write_checkpoint};
 pub use part::{Part, TILE};
 
-pub use read::{Image, decode_exr, decode_image, decode_pfm, extension, read_image};
+pub use read::{
+    Image, MAX_IMAGE_PIXELS, decode_exr, decode_image, decode_pfm, extension, read_image,
+};
 pub use write::{OutputOptions, encode_8bit, encode_png, write, write_bytes, write_part};
 
 use crate::spectrum::Rgb;

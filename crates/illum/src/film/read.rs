@@ -36,9 +36,33 @@ pub fn decode_image(bytes: &[u8], name: &Path) -> Result<Image, String> {
     }
 }
 
+/// The most pixels an image read may have: 16384 × 8192 (an environment
+/// map of that size takes 1.5 GiB as f32 RGB).
+pub const MAX_IMAGE_PIXELS: usize = 16384 * 8192;
+
+/// Checks the layer sizes an OpenEXR file's header declares against
+/// [`MAX_IMAGE_PIXELS`], before any pixel is allocated (the data is
+/// compressed, so the file's size does not bound them).
+pub(super) fn check_exr_size(bytes: &[u8]) -> Result<(), String> {
+    let meta = exr::meta::MetaData::read_from_buffered(std::io::Cursor::new(bytes), false)
+        .map_err(|e| format!("cannot read the EXR header: {e}"))?;
+    for header in &meta.headers {
+        let size = header.layer_size;
+        if size.width().saturating_mul(size.height()) > MAX_IMAGE_PIXELS {
+            return Err(format!(
+                "the EXR image is {}x{} pixels, more than the {MAX_IMAGE_PIXELS} (16384x8192) an image may have",
+                size.width(),
+                size.height()
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// The first layer with R, G and B channels of an OpenEXR file.
 pub fn decode_exr(bytes: &[u8]) -> Result<Image, String> {
     use exr::prelude::*;
+    check_exr_size(bytes)?;
     let img = read()
         .no_deep_data()
         .largest_resolution_level()
@@ -105,10 +129,13 @@ pub fn decode_pfm(bytes: &[u8]) -> Result<Image, String> {
         .ok_or("bad PFM header: invalid scale")?;
     // Exactly one whitespace byte separates the header from the data.
     let data = &bytes[(pos + 1).min(bytes.len())..];
-    let count = width
-        .checked_mul(height)
-        .and_then(|n| n.checked_mul(channels))
-        .ok_or("bad PFM header: image too large")?;
+    if width.saturating_mul(height) > MAX_IMAGE_PIXELS {
+        return Err(format!(
+            "bad PFM header: {width}x{height} pixels, more than the {MAX_IMAGE_PIXELS} (16384x8192) an image may have"
+        ));
+    }
+    let count = width * height * channels;
+    // The data is all there before anything is allocated for it.
     if data.len() != 4 * count {
         let what = if data.len() < 4 * count {
             "truncated PFM data"
@@ -189,5 +216,39 @@ mod tests {
                 .unwrap_err()
                 .contains("extension")
         );
+    }
+
+    #[test]
+    fn inputs_the_fuzzer_found_are_refused() {
+        // fuzz/artifacts/pfm: 9555555 × 555555555559 × 3 floats fit in
+        // usize, their 4-byte size did not (an overflow; in a release build
+        // a wrapped size and a huge allocation).
+        let header = b"PF\n9555555 555555555559\n65\n";
+        let err = decode_pfm(header).unwrap_err();
+        assert!(err.contains("more than the 134217728"), "{err}");
+    }
+
+    #[test]
+    fn an_exr_header_of_a_huge_image_is_refused_before_allocating() {
+        // fuzz/artifacts/exr: a header of 143 GB of pixels, allocated by
+        // the pixel closure until the allocation failed (an abort). Here a
+        // 2 × 2 image whose data window says 100,000 × 100,000.
+        let mut film = Film::new(2, 2);
+        film.add_sample(0, 0, Rgb::gray(1.0));
+        let path = std::env::temp_dir().join(format!("illum-huge-{}.exr", std::process::id()));
+        write(&film, &path, &OutputOptions::default()).unwrap();
+        let mut bytes = std::fs::read(&path).unwrap();
+        std::fs::remove_file(&path).unwrap();
+        let key = b"dataWindow\0box2i\0\x10\0\0\0";
+        let at = bytes.windows(key.len()).position(|w| w == key).unwrap() + key.len();
+        bytes[at + 8..at + 16]
+            .copy_from_slice(&[&99_999i32.to_le_bytes()[..], &99_999i32.to_le_bytes()].concat());
+        for decoded in [
+            decode_exr(&bytes).map(|_| ()),
+            crate::film::decode_checkpoint(bytes.clone()).map(|_| ()),
+        ] {
+            let err = decoded.unwrap_err();
+            assert!(err.contains("100000x100000 pixels, more than the"), "{err}");
+        }
     }
 }
