@@ -21,7 +21,9 @@ fn pfm() -> Vec<u8> {
 fuzz_target!(|data: &[u8]| {
     static POOL: Once = Once::new();
     POOL.call_once(|| {
-        let _ = rayon::ThreadPoolBuilder::new().num_threads(1).build_global();
+        let _ = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build_global();
     });
     let Ok(text) = std::str::from_utf8(data) else {
         return;
@@ -34,10 +36,16 @@ fuzz_target!(|data: &[u8]| {
     let Ok(mut scene) = illum::scene::parse_str(text, Path::new("fuzz.toml"), &read_file) else {
         return;
     };
-    scene.camera = scene.camera.with_resolution(4, 4).expect("4 x 4 is a resolution");
+    scene.camera = scene
+        .camera
+        .with_resolution(4, 4)
+        .expect("4 x 4 is a resolution");
     scene.settings.spp = 1;
     scene.settings.trace.max_depth = scene.settings.trace.max_depth.min(4);
     if let Ok((film, _)) = illum::render::render(&scene, &|_, _| {}) {
-        assert!(film.pixels().iter().all(|p| p.is_finite()), "a non-finite pixel");
+        assert!(
+            film.pixels().iter().all(|p| p.is_finite()),
+            "a non-finite pixel"
+        );
     }
 });
