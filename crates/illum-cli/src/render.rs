@@ -162,6 +162,21 @@ fn output_path(args: &Args, scene: &Scene) -> PathBuf {
     }
 }
 
+/// The memory the system can give without swapping [bytes]: MemAvailable
+/// of /proc/meminfo (None where there is none, as on other systems).
+fn memory_available() -> Option<u64> {
+    let info = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let kib = info
+        .lines()
+        .find_map(|l| l.strip_prefix("MemAvailable:"))?
+        .trim()
+        .strip_suffix("kB")?
+        .trim()
+        .parse::<u64>()
+        .ok()?;
+    Some(kib * 1024)
+}
+
 pub fn run(args: Args) -> Result<()> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads.unwrap_or(0))
@@ -180,6 +195,9 @@ fn render(args: &Args) -> Result<()> {
         eprintln!(
             "warning: the path tracer ignores the ambient light: it computes the interreflection the ambient term stands in for"
         );
+    }
+    if let Some(available) = memory_available() {
+        illum::render::check_memory(&scene, available)?;
     }
     let out = output_path(args, &scene);
     let (w, h) = (scene.camera.width, scene.camera.height);

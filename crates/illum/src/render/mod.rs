@@ -68,6 +68,41 @@ pub fn render(scene: &Scene, progress: &(dyn Fn(u64, u64) + Sync)) -> Result<(Fi
     render_part(scene, Part::WHOLE, progress)
 }
 
+/// The memory a render of `scene` takes beyond the scene itself, about
+/// [bytes]: per pixel, the films of the tiles and of the whole image and the
+/// image written. Measured peaks (default scene, 2048² and 4096² pixels):
+/// 64 B per pixel for the ray tracers, 48 B for the rasterizer; with a
+/// margin, 80 B and 64 B.
+pub fn memory_estimate(scene: &Scene) -> u64 {
+    let pixels = scene.camera.width as u64 * scene.camera.height as u64;
+    let per_pixel = match Renderer::of(scene) {
+        Renderer::Raster => 64,
+        _ => 80,
+    };
+    pixels * per_pixel
+}
+
+/// An error if a render of `scene` would take more than `available` bytes
+/// ([`memory_estimate`]): it is refused before it starts rather than
+/// killed by the system halfway.
+pub fn check_memory(scene: &Scene, available: u64) -> Result<()> {
+    let need = memory_estimate(scene);
+    if need > available {
+        let gib = |b: u64| b as f64 / (1u64 << 30) as f64;
+        return Err(Error::invalid(
+            "resolution",
+            format!(
+                "a {}x{} render takes about {:.1} GiB, more than the {:.1} GiB of memory available",
+                scene.camera.width,
+                scene.camera.height,
+                gib(need),
+                gib(available)
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// When to end a render before all its samples are taken.
 #[derive(Clone, Copy)]
 pub struct Stop<'a> {
@@ -322,6 +357,19 @@ mod tests {
             mean(&one),
             mean(&rgb)
         );
+    }
+
+    #[test]
+    fn a_render_larger_than_the_memory_available_is_refused() {
+        let mut scene = default_scene().unwrap();
+        scene.camera = scene.camera.with_resolution(8192, 8192).unwrap();
+        // 8192² pixels of 80 B: 5 GiB.
+        let e = check_memory(&scene, 4 << 30).unwrap_err().to_string();
+        assert!(
+            e.contains("takes about 5.0 GiB, more than the 4.0 GiB"),
+            "{e}"
+        );
+        assert!(check_memory(&scene, 6 << 30).is_ok());
     }
 
     #[test]
