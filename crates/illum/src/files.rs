@@ -1,7 +1,7 @@
 //! Reading the files a user names (scenes, meshes, images, checkpoints):
-//! regular files only, and at most [`MAX_INPUT_BYTES`], so that a device
-//! such as `/dev/zero` or a huge file is refused at once rather than read
-//! until memory runs out.
+//! regular files only, and at most [`MAX_INPUT_BYTES`] ([`MAX_TEXT_BYTES`]
+//! for text), so that a device such as `/dev/zero` or a huge file is refused
+//! at once rather than read until memory runs out.
 
 use std::io::{Error, ErrorKind, Read};
 use std::path::Path;
@@ -9,9 +9,18 @@ use std::path::Path;
 /// The largest file read: 4 GiB.
 pub const MAX_INPUT_BYTES: u64 = 4 << 30;
 
+/// The largest text file read (a scene, a list of direction pairs): 64 MiB
+/// (a parsed TOML document takes several times its text).
+pub const MAX_TEXT_BYTES: u64 = 64 << 20;
+
 /// The bytes of the regular file at `path`; an error for anything else or
 /// for a file larger than [`MAX_INPUT_BYTES`].
 pub fn read_input(path: &Path) -> std::io::Result<Vec<u8>> {
+    read_at_most(path, MAX_INPUT_BYTES)
+}
+
+/// [`read_input`] with a cap of `max` bytes.
+fn read_at_most(path: &Path, max: u64) -> std::io::Result<Vec<u8>> {
     let file = std::fs::File::open(path)?;
     let meta = file.metadata()?;
     if !meta.is_file() {
@@ -20,25 +29,26 @@ pub fn read_input(path: &Path) -> std::io::Result<Vec<u8>> {
     let too_large = || {
         Error::new(
             ErrorKind::InvalidInput,
-            format!("larger than the {MAX_INPUT_BYTES} bytes a file may have"),
+            format!("larger than the {max} bytes a file of its kind may have"),
         )
     };
-    if meta.len() > MAX_INPUT_BYTES {
+    if meta.len() > max {
         return Err(too_large());
     }
     let mut bytes = Vec::with_capacity(meta.len() as usize);
     // (Take one byte more than the cap: a file that grows is caught too.)
-    file.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes)?;
-    if bytes.len() as u64 > MAX_INPUT_BYTES {
+    file.take(max + 1).read_to_end(&mut bytes)?;
+    if bytes.len() as u64 > max {
         return Err(too_large());
     }
     Ok(bytes)
 }
 
-/// The text of the file at `path` ([`read_input`]), which must be UTF-8:
-/// an error at the line and column of the first byte that is not.
+/// The text of the file at `path` (a regular file of at most
+/// [`MAX_TEXT_BYTES`]), which must be UTF-8: an error at the line and
+/// column of the first byte that is not.
 pub fn read_text(path: &Path) -> crate::Result<String> {
-    let bytes = read_input(path).map_err(|reason| crate::Error::Io {
+    let bytes = read_at_most(path, MAX_TEXT_BYTES).map_err(|reason| crate::Error::Io {
         path: path.to_path_buf(),
         reason,
     })?;
@@ -91,6 +101,10 @@ mod tests {
         let file = dir.join("f.txt");
         std::fs::write(&file, b"abc").unwrap();
         assert_eq!(read_input(&file).unwrap(), b"abc");
+        assert_eq!(
+            read_at_most(&file, 2).unwrap_err().to_string(),
+            "larger than the 2 bytes a file of its kind may have"
+        );
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

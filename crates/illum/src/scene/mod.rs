@@ -13,7 +13,7 @@ use std::path::Path;
 
 pub use camera::{Camera, MAX_PIXELS, MAX_SIDE, check_resolution};
 pub use material::MATERIAL;
-pub use obj::{load_obj, parse_obj};
+pub use obj::{MAX_MESH_TRIANGLES, load_obj, parse_obj};
 pub use settings::{
     Interpolation, MAX_LIGHT_SAMPLES, MAX_SPP, RasterSettings, RenderSettings, RendererKind,
     ShadingMode, TraceSettings,

@@ -19,13 +19,24 @@ pub fn load_obj(path: &Path) -> Result<Mesh, String> {
     parse_obj(&bytes).map_err(|e| format!("{}: {e}", path.display()))
 }
 
+/// The most triangles a mesh may have (about 10 GiB with its BVH).
+pub const MAX_MESH_TRIANGLES: usize = 1 << 26;
+
 /// Parses OBJ text.
 pub fn parse_obj(bytes: &[u8]) -> Result<Mesh, String> {
+    parse_obj_capped(bytes, MAX_MESH_TRIANGLES)
+}
+
+/// [`parse_obj`] with at most `max_triangles` triangles.
+fn parse_obj_capped(bytes: &[u8], max_triangles: usize) -> Result<Mesh, String> {
     // Bytes that are not UTF-8 (a Latin-1 comment, say) cannot matter to
     // the statements read here; a byte-order mark is dropped.
     let text = String::from_utf8_lossy(bytes);
     let text = text.trim_start_matches('\u{feff}');
-    let mut reader = Reader::default();
+    let mut reader = Reader {
+        max_triangles,
+        ..Reader::default()
+    };
     // A line ending in a backslash continues on the next.
     let mut joined = String::new();
     let mut first_line = 0;
@@ -65,6 +76,7 @@ struct Reader {
     any_group: bool,
     smoothing: Vec<u32>,
     faces: u32,
+    max_triangles: usize,
 }
 
 impl Reader {
@@ -106,6 +118,12 @@ impl Reader {
             .iter()
             .map(|w| self.vertex(w))
             .collect::<Result<Vec<u32>, String>>()?;
+        if self.indices.len() + corners.len() - 2 > self.max_triangles {
+            return Err(format!(
+                "more than the {} triangles a mesh may have",
+                self.max_triangles
+            ));
+        }
         for k in 1..corners.len() - 1 {
             self.indices.push([corners[0], corners[k], corners[k + 1]]);
             self.polygons.push(self.faces);
@@ -189,6 +207,14 @@ fn index(part: Option<&str>, count: usize, what: &str, word: &str) -> Result<Opt
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_mesh_beyond_the_triangle_cap_is_refused_at_its_line() {
+        let obj = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 1 2 3 4\n";
+        assert_eq!(parse_obj_capped(obj, 3).unwrap().triangle_count(), 3);
+        let e = parse_obj_capped(obj, 2).unwrap_err();
+        assert_eq!(e, "line 6: more than the 2 triangles a mesh may have");
+    }
 
     #[test]
     fn quads_are_triangulated_and_normals_kept() {
