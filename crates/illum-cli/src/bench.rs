@@ -82,10 +82,10 @@ pub struct BvhArgs {
     #[arg(long, value_parser = crate::args::parse_threads)]
     threads: Option<usize>,
     /// Timed runs per case; the best is reported.
-    #[arg(long, default_value_t = 3)]
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..))]
     repeat: u32,
     /// Builds per thread count; the best is reported.
-    #[arg(long, default_value_t = 3)]
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..))]
     build_repeat: u32,
     /// Write the rays and the 1-thread hits in the peer's dump format
     /// (rays_*.bin, hits_*.bin) to this folder, for a per-ray diff.
@@ -338,7 +338,7 @@ fn trace(
 ) -> (f64, Vec<(u32, f32)>) {
     let mut out = vec![(u32::MAX, 0.0f32); rays.len()];
     let mut best = f64::INFINITY;
-    for _ in 0..repeat.max(1) {
+    for _ in 0..repeat {
         let start = Instant::now();
         pool.install(|| {
             out.par_chunks_mut(CHUNK)
@@ -443,7 +443,7 @@ fn bench_bvh(args: BvhArgs) -> Result<()> {
     for &t in &thread_counts {
         let p = pool(t)?;
         let mut best = f64::INFINITY;
-        for _ in 0..args.build_repeat.max(1) {
+        for _ in 0..args.build_repeat {
             let input = prims.clone();
             let start = Instant::now();
             bvh = p.install(|| Bvh::build(input));

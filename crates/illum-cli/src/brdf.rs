@@ -150,7 +150,7 @@ pub struct AlbedoArgs {
     #[arg(long, value_delimiter = ',', default_values_t = [0.0, 15.0, 30.0, 45.0, 60.0, 75.0, 85.0])]
     angles: Vec<f32>,
     /// Monte Carlo samples per angle (the model's own importance sampling).
-    #[arg(long, default_value_t = 100_000)]
+    #[arg(long, default_value_t = 100_000, value_parser = clap::value_parser!(u64).range(1..))]
     samples: u64,
     /// Also write a chart of the albedo (luminance) against θ_o (.svg or .png).
     #[arg(long, value_name = "FILE")]

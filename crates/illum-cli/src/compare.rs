@@ -93,6 +93,7 @@ pub fn run(args: Args) -> Result<()> {
     let scale = args.exposure.exp2();
     let mut panels = Vec::new();
     for v in &variants {
+        crate::render::check_memory(&v.scene)?;
         let (film, stats) = illum::render::render(&v.scene, &|_, _| {})?;
         let mut img = image::RgbImage::new(w, h);
         for (i, p) in film.pixels().iter().enumerate() {

@@ -162,6 +162,16 @@ fn output_path(args: &Args, scene: &Scene) -> PathBuf {
     }
 }
 
+/// An error if a render of `scene` would take more memory than the system
+/// has available ([`illum::render::check_memory`]; no check where the
+/// system does not say).
+pub fn check_memory(scene: &Scene) -> illum::Result<()> {
+    match memory_available() {
+        Some(available) => illum::render::check_memory(scene, available),
+        None => Ok(()),
+    }
+}
+
 /// The memory the system can give without swapping [bytes]: MemAvailable
 /// of /proc/meminfo (None where there is none, as on other systems).
 fn memory_available() -> Option<u64> {
@@ -196,9 +206,7 @@ fn render(args: &Args) -> Result<()> {
             "warning: the path tracer ignores the ambient light: it computes the interreflection the ambient term stands in for"
         );
     }
-    if let Some(available) = memory_available() {
-        illum::render::check_memory(&scene, available)?;
-    }
+    check_memory(&scene)?;
     let out = output_path(args, &scene);
     let (w, h) = (scene.camera.width, scene.camera.height);
 

@@ -1095,6 +1095,11 @@ fn messages_say_what_is_wrong_and_where() {
         ),
         // Negative radiance gave a negative irradiance.
         (&["radiometry", "sun", "--radiance=-1"], "at least 0"),
+        // No samples gave an albedo of 0 (exit 0).
+        (
+            &["brdf", "albedo", "--material", lambert, "--samples", "0"],
+            "--samples",
+        ),
         // EXR bytes were written into a .png.
         (
             &[

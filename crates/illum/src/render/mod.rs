@@ -15,7 +15,7 @@ use std::time::{Duration, Instant};
 
 use crate::error::{Error, Result};
 use crate::film::{Film, Part};
-use crate::scene::{RendererKind, Scene};
+use crate::scene::{Geometry, RendererKind, Scene};
 use crate::trace::path_lanes;
 
 /// What a render did.
@@ -70,16 +70,28 @@ pub fn render(scene: &Scene, progress: &(dyn Fn(u64, u64) + Sync)) -> Result<(Fi
 
 /// The memory a render of `scene` takes beyond the scene itself, about
 /// [bytes]: per pixel, the films of the tiles and of the whole image and the
-/// image written. Measured peaks (default scene, 2048² and 4096² pixels):
-/// 64 B per pixel for the ray tracers, 48 B for the rasterizer; with a
-/// margin, 80 B and 64 B.
+/// image written; for the rasterizer also its triangles (every mesh, and
+/// spheres and disks tessellated). Measured peaks: 64 B per pixel for the
+/// ray tracers, 48 B for the rasterizer (default scene, 2048² and 4096²
+/// pixels), 123 B per rasterized triangle (a sphere of 4096 × 4096); with
+/// a margin, 80 B, 64 B and 128 B.
 pub fn memory_estimate(scene: &Scene) -> u64 {
     let pixels = scene.camera.width as u64 * scene.camera.height as u64;
-    let per_pixel = match Renderer::of(scene) {
-        Renderer::Raster => 64,
-        _ => 80,
-    };
-    pixels * per_pixel
+    match Renderer::of(scene) {
+        Renderer::Raster => {
+            let [rings, segments] = scene.settings.raster.tessellation.map(u64::from);
+            let triangles: u64 = scene
+                .objects
+                .iter()
+                .map(|o| match &o.geometry {
+                    Geometry::Mesh(m) => m.triangle_count() as u64,
+                    Geometry::Sphere(_) | Geometry::Disk(_) => 2 * rings * segments,
+                })
+                .sum();
+            pixels * 64 + triangles * 128
+        }
+        _ => pixels * 80,
+    }
 }
 
 /// An error if a render of `scene` would take more than `available` bytes
@@ -90,11 +102,12 @@ pub fn check_memory(scene: &Scene, available: u64) -> Result<()> {
     if need > available {
         let gib = |b: u64| b as f64 / (1u64 << 30) as f64;
         return Err(Error::invalid(
-            "resolution",
+            "memory",
             format!(
-                "a {}x{} render takes about {:.1} GiB, more than the {:.1} GiB of memory available",
+                "this render ({}x{}, {}) takes about {:.1} GiB, more than the {:.1} GiB of memory available",
                 scene.camera.width,
                 scene.camera.height,
+                <&str>::from(scene.settings.renderer),
                 gib(need),
                 gib(available)
             ),
@@ -370,6 +383,16 @@ mod tests {
             "{e}"
         );
         assert!(check_memory(&scene, 6 << 30).is_ok());
+        // The rasterizer: 8192² pixels of 64 B and the spheres (the meshes
+        // dropped) of 2 · 4096 · 4096 triangles of 128 B: 4 GiB each.
+        scene.settings.renderer = RendererKind::Raster;
+        scene.settings.raster.tessellation = [4096, 4096];
+        scene
+            .objects
+            .retain(|o| matches!(o.geometry, Geometry::Sphere(_)));
+        let spheres = scene.objects.len() as u64;
+        assert!(spheres > 0);
+        assert_eq!(memory_estimate(&scene), (4 << 30) * (1 + spheres));
     }
 
     #[test]
