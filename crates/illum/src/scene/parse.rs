@@ -376,10 +376,8 @@ fn shape(t: &Table, materials: &HashMap<String, u32>, read_file: ReadFile) -> Re
 /// sphere shrinks to a point). Reported at the transform if there is one,
 /// else at the value that sets it.
 fn within_extent(t: &Table, geometry: &Geometry) -> Result<()> {
-    let at = |keys: &[&str], message: String| match keys
-        .iter()
-        .chain(&["transform"])
-        .rev()
+    let at = |keys: &[&str], message: String| match std::iter::once(&"transform")
+        .chain(keys)
         .find_map(|k| t.get(k))
     {
         Some(f) => f.error(message),
