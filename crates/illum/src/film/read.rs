@@ -206,6 +206,14 @@ mod tests {
                 }
             }
         }
+        // A truncated EXR is refused, at every length.
+        let exr = dir.join("t.exr");
+        write(&film, &exr, &OutputOptions::default()).unwrap();
+        let bytes = std::fs::read(&exr).unwrap();
+        for n in 0..bytes.len() {
+            let err = decode_image(&bytes[..n], &exr).unwrap_err();
+            assert!(err.contains("EXR"), "{n} bytes: {err}");
+        }
         std::fs::remove_dir_all(&dir).unwrap();
         let err = read_image(Path::new("no/such.exr")).unwrap_err();
         assert!(err.contains("no/such.exr"), "{err}");

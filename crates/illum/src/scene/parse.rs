@@ -817,5 +817,16 @@ material = "grey"
             e.to_string(),
             "scene.toml:1:1: camera: missing required field"
         );
+        // Deep nesting is a syntax error at its place, not a stack overflow.
+        for deep in [
+            format!("a = {}{}", "[".repeat(100_000), "]".repeat(100_000)),
+            format!("a = {}1{}", "{ b = ".repeat(50_000), "}".repeat(50_000)),
+        ] {
+            let e = load(&deep).unwrap_err().to_string();
+            assert!(
+                e.starts_with("scene.toml:1:") && e.contains("recursion depth"),
+                "{e}"
+            );
+        }
     }
 }
