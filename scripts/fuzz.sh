@@ -10,7 +10,7 @@
 # default scene. A crash, a failed assertion, an arithmetic overflow, a
 # hang (-timeout, 10 s) or an allocation of over 2 GiB stops the run and is saved in
 # fuzz/artifacts/TARGET/; reproduce it with (in fuzz/)
-#   cargo +nightly fuzz run -O -a -s none TARGET artifacts/TARGET/crash-…
+#   cargo +nightly fuzz run -O -s none --target-dir target/none TARGET artifacts/TARGET/crash-…
 # The log, with libFuzzer's final statistics (executions, coverage), is
 # fuzz/logs/TARGET.log. Fuzzing is not part of .ci/run.
 set -euo pipefail
@@ -97,7 +97,7 @@ fi
 # The scene target reaches the BVH traversal and the rasterizer, which use
 # unsafe code: AddressSanitizer there. The readers are safe Rust (as is the
 # exr crate): no sanitizer, for speed. Overflow checks and debug assertions
-# everywhere (-a).
+# as fuzz/Cargo.toml sets them (everywhere but in the exr crate).
 case $target in
   scene) sanitizer=address ;;
   *) sanitizer=none ;;
@@ -108,7 +108,7 @@ case $target in
   *) max_len=8192 ;;
 esac
 cd fuzz
-cargo +nightly fuzz run "$target" "corpus/$target" -O -a -s "$sanitizer" \
+cargo +nightly fuzz run "$target" "corpus/$target" -O -s "$sanitizer" \
   --target-dir "target/$sanitizer" --jobs "$jobs" -- \
   -max_total_time="$seconds" -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 \
   -malloc_limit_mb=2048 -print_final_stats=1 2>&1 | tee "logs/$target.log"

@@ -26,6 +26,7 @@ pub mod error;
 pub mod files;
 pub mod film;
 pub mod geometry;
+pub mod hash;
 pub mod lanes;
 pub mod light;
 pub mod params;

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 /// The layers, lowest first. `Error` and `Result` are the crate root's
 /// re-exports of `error`.
 const LAYERS: &[&[&str]] = &[
-    &["error", "Error", "Result", "stats"],
+    &["error", "Error", "Result", "hash", "stats"],
     &["files", "lanes", "sampling", "spectrum"],
     &["geometry", "distribution", "params"],
     &["film", "radiometry"],

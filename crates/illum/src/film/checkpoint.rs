@@ -5,8 +5,8 @@
 //! as three f32 channels each (hi + mid + lo = the sum exactly: hi is the
 //! sum rounded to f32, mid the rest rounded, lo the rest of that, which
 //! fits), the sample count and the samples taken (exact in f32 below 2^24),
-//! and in its layer name the render's identity (spp, seed), checked on
-//! resume.
+//! in its layer name the render's identity (spp, seed, part, resolution,
+//! the scene's fingerprint), checked on resume, and a checksum of its data.
 
 use std::path::Path;
 
@@ -18,6 +18,24 @@ const SUM: [&str; 9] = [
     "sum.R.0", "sum.R.1", "sum.R.2", "sum.G.0", "sum.G.1", "sum.G.2", "sum.B.0", "sum.B.1",
     "sum.B.2",
 ];
+
+/// The attribute that holds [`checksum`], in hex.
+const CHECKSUM: &str = "illumChecksum";
+
+/// FNV-1a of the size and of the bits of the sums' parts, the counts and
+/// the samples taken, as written: a damaged file that still decodes is
+/// caught by it (OpenEXR has no checksum of its own).
+fn checksum(width: u32, height: u32, data: &[&[f32]]) -> u64 {
+    let mut h = crate::hash::Fnv1a::default();
+    h.bytes(&width.to_le_bytes());
+    h.bytes(&height.to_le_bytes());
+    for channel in data {
+        for v in *channel {
+            h.bytes(&v.to_bits().to_le_bytes());
+        }
+    }
+    h.0
+}
 
 /// Writes `film` with `identity` to `path` (.exr).
 pub fn write_checkpoint(
@@ -44,15 +62,25 @@ pub fn write_checkpoint(
             parts[3 * c + 2][i] = lo;
         }
     }
+    let counts = |v: &[u32]| v.iter().map(|&c| c as f32).collect::<Vec<f32>>();
+    let (count, taken) = (counts(&film.count), counts(&film.taken));
+    let mut data: Vec<&[f32]> = parts.iter().map(Vec::as_slice).collect();
+    data.extend([count.as_slice(), taken.as_slice()]);
+    let mut attributes = LayerAttributes::named(identity);
+    attributes.other.insert(
+        Text::from(CHECKSUM),
+        AttributeValue::Text(Text::from(
+            format!("{:016x}", checksum(film.width, film.height, &data)).as_str(),
+        )),
+    );
     for (name, v) in SUM.iter().zip(parts) {
         channels.push(AnyChannel::new(*name, FlatSamples::F32(v)));
     }
-    let counts = |v: &[u32]| FlatSamples::F32(v.iter().map(|&c| c as f32).collect());
-    channels.push(AnyChannel::new("count", counts(&film.count)));
-    channels.push(AnyChannel::new("taken", counts(&film.taken)));
+    channels.push(AnyChannel::new("count", FlatSamples::F32(count)));
+    channels.push(AnyChannel::new("taken", FlatSamples::F32(taken)));
     let layer = Layer::new(
         (film.width as usize, film.height as usize),
-        LayerAttributes::named(identity),
+        attributes,
         Encoding::FAST_LOSSLESS,
         AnyChannels::sort(channels.into()),
     );
@@ -107,6 +135,18 @@ pub fn decode_checkpoint(bytes: Vec<u8>) -> std::result::Result<(Film, String), 
         .iter()
         .map(|n| channel(n))
         .collect::<std::result::Result<_, _>>()?;
+    let (count, taken) = (channel("count")?, channel("taken")?);
+    let mut data: Vec<&[f32]> = sums.iter().map(Vec::as_slice).collect();
+    data.extend([count.as_slice(), taken.as_slice()]);
+    let recorded = match layer.attributes.other.get(&Text::from(CHECKSUM)) {
+        Some(AttributeValue::Text(t)) => u64::from_str_radix(&t.to_string(), 16).ok(),
+        _ => None,
+    };
+    if recorded != Some(checksum(w, h, &data)) {
+        return Err(
+            "the checkpoint's data does not match its checksum (the file is damaged)".into(),
+        );
+    }
     for (i, sum) in film.sum.iter_mut().enumerate() {
         for (c, s) in sum.iter_mut().enumerate() {
             *s = sums[3 * c][i] as f64 + sums[3 * c + 1][i] as f64 + sums[3 * c + 2][i] as f64;
@@ -115,7 +155,6 @@ pub fn decode_checkpoint(bytes: Vec<u8>) -> std::result::Result<(Film, String), 
             }
         }
     }
-    let (count, taken) = (channel("count")?, channel("taken")?);
     // Whole numbers, exact in f32.
     let whole = |i: usize, x: f32| {
         if (0.0..=16_777_216.0).contains(&x) && x.fract() == 0.0 {
@@ -183,5 +222,31 @@ mod tests {
         film.taken[1] = 0;
         film.count[1] = 2;
         assert!(decoded(&film).contains("pixel 1: inconsistent"));
+    }
+
+    #[test]
+    fn a_damaged_checkpoint_is_refused_or_reads_back_exactly() {
+        // fuzz/artifacts/checkpoint: a damaged file that the EXR reader
+        // decoded (in a release build) was resumed. Every byte of a
+        // checkpoint changed in turn (+1: a value changes, the structure
+        // stays): it reads back as written, or not at all.
+        let mut film = Film::new(6, 3);
+        for k in 0..40u32 {
+            film.add_sample(k % 6, k % 3, Rgb::new(k as f32, 0.5, 1e3 / (k + 1) as f32));
+        }
+        let path = std::env::temp_dir().join(format!("illum-ck-dmg-{}.exr", std::process::id()));
+        write_checkpoint(&film, &path, "id").unwrap();
+        let bytes = std::fs::read(&path).unwrap();
+        std::fs::remove_file(&path).unwrap();
+        let mut refused = 0;
+        for i in 0..bytes.len() {
+            let mut damaged = bytes.clone();
+            damaged[i] = damaged[i].wrapping_add(1);
+            match decode_checkpoint(damaged) {
+                Ok((back, _)) => assert_eq!(back, film, "byte {i}"),
+                Err(_) => refused += 1,
+            }
+        }
+        assert!(refused > bytes.len() / 2, "{refused} of {}", bytes.len());
     }
 }

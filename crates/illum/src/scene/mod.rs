@@ -106,16 +106,7 @@ impl Scene {
     /// resume or a merge can refuse the parts of another render.
     pub fn fingerprint(&self) -> u64 {
         use std::fmt::Write as _;
-        struct Fnv(u64);
-        impl std::fmt::Write for Fnv {
-            fn write_str(&mut self, s: &str) -> std::fmt::Result {
-                for b in s.bytes() {
-                    self.0 = (self.0 ^ b as u64).wrapping_mul(0x0000_0100_0000_01B3);
-                }
-                Ok(())
-            }
-        }
-        let mut h = Fnv(0xCBF2_9CE4_8422_2325);
+        let mut h = crate::hash::Fnv1a::default();
         let settings = RenderSettings {
             output: None,
             ..self.settings.clone()
