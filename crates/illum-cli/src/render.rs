@@ -262,7 +262,7 @@ fn render(args: &Args) -> Result<()> {
     };
     let resume = match &args.resume {
         Some(path) => {
-            let (film, found) = film::read_checkpoint(path).map_err(BadInput)?;
+            let (film, found) = film::read_checkpoint(path, (w, h)).map_err(BadInput)?;
             if found != identity {
                 return Err(BadInput(format!(
                     "{}: a checkpoint of another render (`{found}`, this one is `{identity}`)",

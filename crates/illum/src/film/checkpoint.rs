@@ -90,16 +90,31 @@ pub fn write_checkpoint(
     super::write::write_bytes(path, &bytes).map_err(|e| e.to_string())
 }
 
-/// Reads a checkpoint: the film and the identity it was written with.
-pub fn read_checkpoint(path: &Path) -> std::result::Result<(Film, String), String> {
+/// Reads a checkpoint of a render of `size` (width, height): the film and
+/// the identity it was written with.
+pub fn read_checkpoint(
+    path: &Path,
+    size: (u32, u32),
+) -> std::result::Result<(Film, String), String> {
     let bad = |m: String| format!("{}: {m}", path.display());
     let bytes = crate::files::read_input(path).map_err(|e| bad(format!("cannot open: {e}")))?;
-    decode_checkpoint(bytes).map_err(bad)
+    decode_checkpoint(bytes, size).map_err(bad)
 }
 
-/// A checkpoint from the bytes of its file.
-pub fn decode_checkpoint(bytes: Vec<u8>) -> std::result::Result<(Film, String), String> {
-    super::read::check_exr_size(&bytes)?;
+/// A checkpoint of a render of `size` from the bytes of its file; a file
+/// of another size is refused by its header, before anything is allocated.
+pub fn decode_checkpoint(
+    bytes: Vec<u8>,
+    size: (u32, u32),
+) -> std::result::Result<(Film, String), String> {
+    for (w, h) in super::read::exr_layer_sizes(&bytes)? {
+        if (w, h) != (size.0 as usize, size.1 as usize) {
+            return Err(format!(
+                "the checkpoint is {w}x{h}, the render {}x{}",
+                size.0, size.1
+            ));
+        }
+    }
     let image = read()
         .no_deep_data()
         .largest_resolution_level()
@@ -196,7 +211,7 @@ mod tests {
         }
         let path = std::env::temp_dir().join(format!("illum-ck-{}.exr", std::process::id()));
         write_checkpoint(&film, &path, "illum checkpoint spp=4 seed=1").unwrap();
-        let (back, identity) = read_checkpoint(&path).unwrap();
+        let (back, identity) = read_checkpoint(&path, (5, 3)).unwrap();
         std::fs::remove_file(&path).unwrap();
         assert_eq!(identity, "illum checkpoint spp=4 seed=1");
         assert_eq!(back, film, "sums, counts and samples taken, bit for bit");
@@ -209,7 +224,7 @@ mod tests {
             write_checkpoint(film, &path, "id").unwrap();
             let bytes = std::fs::read(&path).unwrap();
             std::fs::remove_file(&path).unwrap();
-            decode_checkpoint(bytes).map(|_| ()).unwrap_err()
+            decode_checkpoint(bytes, (2, 2)).map(|_| ()).unwrap_err()
         };
         // A sum of ∞ would be an infinite pixel of the resumed image.
         let mut film = Film::new(2, 2);
@@ -242,7 +257,7 @@ mod tests {
         for i in 0..bytes.len() {
             let mut damaged = bytes.clone();
             damaged[i] = damaged[i].wrapping_add(1);
-            match decode_checkpoint(damaged) {
+            match decode_checkpoint(damaged, (6, 3)) {
                 Ok((back, _)) => assert_eq!(back, film, "byte {i}"),
                 Err(_) => refused += 1,
             }

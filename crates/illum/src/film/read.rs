@@ -40,19 +40,25 @@ pub fn decode_image(bytes: &[u8], name: &Path) -> Result<Image, String> {
 /// map of that size takes 1.5 GiB as f32 RGB).
 pub const MAX_IMAGE_PIXELS: usize = 16384 * 8192;
 
-/// Checks the layer sizes an OpenEXR file's header declares against
-/// [`MAX_IMAGE_PIXELS`], before any pixel is allocated (the data is
-/// compressed, so the file's size does not bound them).
-pub(super) fn check_exr_size(bytes: &[u8]) -> Result<(), String> {
+/// The size (width, height) of every layer an OpenEXR file's header
+/// declares, read before any pixel is: the data is compressed, so the
+/// file's size does not bound what decoding it allocates.
+pub(super) fn exr_layer_sizes(bytes: &[u8]) -> Result<Vec<(usize, usize)>, String> {
     let meta = exr::meta::MetaData::read_from_buffered(std::io::Cursor::new(bytes), false)
         .map_err(|e| format!("cannot read the EXR header: {e}"))?;
-    for header in &meta.headers {
-        let size = header.layer_size;
-        if size.width().saturating_mul(size.height()) > MAX_IMAGE_PIXELS {
+    Ok(meta
+        .headers
+        .iter()
+        .map(|h| (h.layer_size.width(), h.layer_size.height()))
+        .collect())
+}
+
+/// Checks the layer sizes of an OpenEXR file against [`MAX_IMAGE_PIXELS`].
+fn check_exr_size(bytes: &[u8]) -> Result<(), String> {
+    for (w, h) in exr_layer_sizes(bytes)? {
+        if w.saturating_mul(h) > MAX_IMAGE_PIXELS {
             return Err(format!(
-                "the EXR image is {}x{} pixels, more than the {MAX_IMAGE_PIXELS} (16384x8192) an image may have",
-                size.width(),
-                size.height()
+                "the EXR image is {w}x{h} pixels, more than the {MAX_IMAGE_PIXELS} (16384x8192) an image may have"
             ));
         }
     }
@@ -251,12 +257,13 @@ mod tests {
         let at = bytes.windows(key.len()).position(|w| w == key).unwrap() + key.len();
         bytes[at + 8..at + 16]
             .copy_from_slice(&[&99_999i32.to_le_bytes()[..], &99_999i32.to_le_bytes()].concat());
-        for decoded in [
-            decode_exr(&bytes).map(|_| ()),
-            crate::film::decode_checkpoint(bytes.clone()).map(|_| ()),
-        ] {
-            let err = decoded.unwrap_err();
-            assert!(err.contains("100000x100000 pixels, more than the"), "{err}");
-        }
+        let err = decode_exr(&bytes).unwrap_err();
+        assert!(err.contains("100000x100000 pixels, more than the"), "{err}");
+        // A checkpoint must be of the render's size, read from its header.
+        let err = crate::film::decode_checkpoint(bytes, (2, 2)).unwrap_err();
+        assert!(
+            err.contains("the checkpoint is 100000x100000, the render 2x2"),
+            "{err}"
+        );
     }
 }
