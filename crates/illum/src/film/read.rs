@@ -42,15 +42,27 @@ pub const MAX_IMAGE_PIXELS: usize = 16384 * 8192;
 
 /// The size (width, height) of every layer an OpenEXR file's header
 /// declares, read before any pixel is: the data is compressed, so the
-/// file's size does not bound what decoding it allocates.
+/// file's size does not bound what decoding it allocates. Tiles of more
+/// pixels than their layer (and than 256 × 256) are refused: a tile is
+/// allocated whole.
 pub(super) fn exr_layer_sizes(bytes: &[u8]) -> Result<Vec<(usize, usize)>, String> {
     let meta = exr::meta::MetaData::read_from_buffered(std::io::Cursor::new(bytes), false)
         .map_err(|e| format!("cannot read the EXR header: {e}"))?;
-    Ok(meta
-        .headers
+    meta.headers
         .iter()
-        .map(|h| (h.layer_size.width(), h.layer_size.height()))
-        .collect())
+        .map(|h| {
+            let (w, h_) = (h.layer_size.width(), h.layer_size.height());
+            if let exr::meta::BlockDescription::Tiles(t) = &h.blocks {
+                let (tw, th) = (t.tile_size.width(), t.tile_size.height());
+                if tw.saturating_mul(th) > (w * h_).max(256 * 256) {
+                    return Err(format!(
+                        "the EXR tiles are {tw}x{th} pixels, more than the {w}x{h_} image"
+                    ));
+                }
+            }
+            Ok((w, h_))
+        })
+        .collect()
 }
 
 /// Checks the layer sizes of an OpenEXR file against [`MAX_IMAGE_PIXELS`].
@@ -244,26 +256,48 @@ mod tests {
 
     #[test]
     fn an_exr_header_of_a_huge_image_is_refused_before_allocating() {
-        // fuzz/artifacts/exr: a header of 143 GB of pixels, allocated by
-        // the pixel closure until the allocation failed (an abort). Here a
-        // 2 × 2 image whose data window says 100,000 × 100,000.
+        // A 2 × 2 image as the film writes it (64 × 64 tiles), then its
+        // header changed.
         let mut film = Film::new(2, 2);
         film.add_sample(0, 0, Rgb::gray(1.0));
         let path = std::env::temp_dir().join(format!("illum-huge-{}.exr", std::process::id()));
         write(&film, &path, &OutputOptions::default()).unwrap();
-        let mut bytes = std::fs::read(&path).unwrap();
+        let written = std::fs::read(&path).unwrap();
         std::fs::remove_file(&path).unwrap();
-        let key = b"dataWindow\0box2i\0\x10\0\0\0";
-        let at = bytes.windows(key.len()).position(|w| w == key).unwrap() + key.len();
-        bytes[at + 8..at + 16]
-            .copy_from_slice(&[&99_999i32.to_le_bytes()[..], &99_999i32.to_le_bytes()].concat());
-        let err = decode_exr(&bytes).unwrap_err();
+        let changed = |key: &[u8], offset: usize, value: &[u8]| {
+            let mut bytes = written.clone();
+            let at = bytes.windows(key.len()).position(|w| w == key).unwrap() + key.len();
+            bytes[at + offset..at + offset + value.len()].copy_from_slice(value);
+            bytes
+        };
+        // fuzz/artifacts/exr: a header of 143 GB of pixels, allocated by
+        // the pixel closure until the allocation failed (an abort); here
+        // the data window says 100,000 × 100,000.
+        let huge = changed(
+            b"dataWindow\0box2i\0\x10\0\0\0",
+            8,
+            &[99_999i32.to_le_bytes(), 99_999i32.to_le_bytes()].concat(),
+        );
+        let err = decode_exr(&huge).unwrap_err();
         assert!(err.contains("100000x100000 pixels, more than the"), "{err}");
         // A checkpoint must be of the render's size, read from its header.
-        let err = crate::film::decode_checkpoint(bytes, (2, 2)).unwrap_err();
+        let err = crate::film::decode_checkpoint(huge, (2, 2)).unwrap_err();
         assert!(
             err.contains("the checkpoint is 100000x100000, the render 2x2"),
             "{err}"
         );
+        // fuzz/corpus/checkpoint: a 6.6 KB file whose tiles were 64 ×
+        // 5767232 pixels took 1.7 GB and 2 s to refuse.
+        let tall = changed(
+            b"tiles\0tiledesc\0\x09\0\0\0",
+            4,
+            &5_767_232u32.to_le_bytes(),
+        );
+        for err in [
+            decode_exr(&tall).unwrap_err(),
+            crate::film::decode_checkpoint(tall, (2, 2)).unwrap_err(),
+        ] {
+            assert!(err.contains("tiles are 64x5767232 pixels"), "{err}");
+        }
     }
 }
