@@ -2,14 +2,15 @@
 # Usage: scripts/fuzz.sh TARGET SECONDS [JOBS]
 #
 # Runs one fuzz target of fuzz/ (scene, material, obj, pfm, exr,
-# checkpoint) with cargo fuzz (libFuzzer, AddressSanitizer; needs the
-# nightly toolchain and `cargo install cargo-fuzz`) for SECONDS, on JOBS
-# processes (default 1; SANITIZER=address|none overrides the choice below). The first run seeds fuzz/corpus/TARGET from
+# checkpoint) with cargo fuzz (libFuzzer, optimized; needs the nightly
+# toolchain and `cargo install cargo-fuzz`) for SECONDS, on JOBS processes
+# (default 1; SANITIZER=address|none overrides the choice made below).
+# The first run seeds fuzz/corpus/TARGET from
 # scenes/: the scene files, their materials as inline snippets, the OBJ
 # meshes, the PFM maps, and an EXR image and checkpoint rendered from the
 # default scene. A crash, a failed assertion, an arithmetic overflow, a
-# hang (-timeout, 10 s) or an allocation of over 2 GiB stops the run and is saved in
-# fuzz/artifacts/TARGET/; reproduce it with (in fuzz/)
+# hang (-timeout, 10 s) or an allocation of over 2 GiB stops the run, and
+# the input is saved in fuzz/artifacts/TARGET/; reproduce it with (in fuzz/)
 #   cargo +nightly fuzz run -O -s none --target-dir target/none TARGET artifacts/TARGET/crash-…
 # The log, with libFuzzer's final statistics (executions, coverage), is
 # fuzz/logs/TARGET.log. Fuzzing is not part of .ci/run.
