@@ -92,9 +92,10 @@ impl Materials {
         for (i, m) in self.inline.iter().enumerate() {
             let mat = scene::parse_material(m, Path::new(&format!("--material #{}", i + 1)))?;
             // Labelled by its name if it has one, else by its keys.
-            let label = match mat.name.as_str() {
-                "(inline)" => m.trim().trim_matches(['{', '}']).trim().to_owned(),
-                name => name.to_owned(),
+            let label = if mat.name == scene::INLINE_MATERIAL {
+                m.trim().trim_matches(['{', '}']).trim().to_owned()
+            } else {
+                mat.name
             };
             out.push((label, mat.model));
         }

@@ -40,6 +40,17 @@ pub fn decode_image(bytes: &[u8], name: &Path) -> Result<Image, String> {
 /// map of that size takes 1.5 GiB as f32 RGB).
 pub const MAX_IMAGE_PIXELS: usize = 16384 * 8192;
 
+/// An error if an image of `width` × `height` pixels exceeds
+/// [`MAX_IMAGE_PIXELS`] (`what` names the image in the message).
+fn check_pixels(what: &str, width: usize, height: usize) -> Result<(), String> {
+    if width.saturating_mul(height) > MAX_IMAGE_PIXELS {
+        return Err(format!(
+            "{what} is {width}x{height} pixels, more than the {MAX_IMAGE_PIXELS} (16384x8192) an image may have"
+        ));
+    }
+    Ok(())
+}
+
 /// The size (width, height) of every layer an OpenEXR file's header
 /// declares, read before any pixel is: the data is compressed, so the
 /// file's size does not bound what decoding it allocates. Tiles of more
@@ -50,31 +61,26 @@ pub(super) fn exr_layer_sizes(bytes: &[u8]) -> Result<Vec<(usize, usize)>, Strin
         .map_err(|e| format!("cannot read the EXR header: {e}"))?;
     meta.headers
         .iter()
-        .map(|h| {
-            let (w, h_) = (h.layer_size.width(), h.layer_size.height());
-            if let exr::meta::BlockDescription::Tiles(t) = &h.blocks {
+        .map(|header| {
+            let (w, h) = (header.layer_size.width(), header.layer_size.height());
+            if let exr::meta::BlockDescription::Tiles(t) = &header.blocks {
                 let (tw, th) = (t.tile_size.width(), t.tile_size.height());
-                if tw.saturating_mul(th) > (w * h_).max(256 * 256) {
+                if tw.saturating_mul(th) > (w * h).max(256 * 256) {
                     return Err(format!(
-                        "the EXR tiles are {tw}x{th} pixels, more than the {w}x{h_} image"
+                        "the EXR tiles are {tw}x{th} pixels, more than the {w}x{h} image"
                     ));
                 }
             }
-            Ok((w, h_))
+            Ok((w, h))
         })
         .collect()
 }
 
 /// Checks the layer sizes of an OpenEXR file against [`MAX_IMAGE_PIXELS`].
 fn check_exr_size(bytes: &[u8]) -> Result<(), String> {
-    for (w, h) in exr_layer_sizes(bytes)? {
-        if w.saturating_mul(h) > MAX_IMAGE_PIXELS {
-            return Err(format!(
-                "the EXR image is {w}x{h} pixels, more than the {MAX_IMAGE_PIXELS} (16384x8192) an image may have"
-            ));
-        }
-    }
-    Ok(())
+    exr_layer_sizes(bytes)?
+        .into_iter()
+        .try_for_each(|(w, h)| check_pixels("the EXR image", w, h))
 }
 
 /// The first layer with R, G and B channels of an OpenEXR file.
@@ -147,11 +153,7 @@ pub fn decode_pfm(bytes: &[u8]) -> Result<Image, String> {
         .ok_or("bad PFM header: invalid scale")?;
     // Exactly one whitespace byte separates the header from the data.
     let data = &bytes[(pos + 1).min(bytes.len())..];
-    if width.saturating_mul(height) > MAX_IMAGE_PIXELS {
-        return Err(format!(
-            "bad PFM header: {width}x{height} pixels, more than the {MAX_IMAGE_PIXELS} (16384x8192) an image may have"
-        ));
-    }
+    check_pixels("bad PFM header: the image", width, height)?;
     let count = width * height * channels;
     // The data is all there before anything is allocated for it.
     if data.len() != 4 * count {

@@ -164,9 +164,12 @@ pub fn parse_str(text: &str, file: &Path, read_file: ReadFile) -> Result<Scene> 
     parse::parse(text, file, read_file)
 }
 
+/// The name of an inline material that gives none ([`parse_material`]).
+pub const INLINE_MATERIAL: &str = "(inline)";
+
 /// Reads one material from the keys of a `[[material]]` table written
 /// inline, e.g. `model = "cook-torrance", conductor = "Cu", roughness = 0.2`
-/// (braces optional; `name` optional, "(inline)" if not given). `origin`
+/// (braces optional; `name` optional, [`INLINE_MATERIAL`] if not given). `origin`
 /// names it in errors, whose columns count from the start of the snippet.
 pub fn parse_material(snippet: &str, origin: &Path) -> Result<Material> {
     let body = snippet.trim();
@@ -213,7 +216,10 @@ pub fn parse_material(snippet: &str, origin: &Path) -> Result<Material> {
     };
     match read_with("material = [{ ")? {
         Some(m) => Ok(m),
-        None => Ok(read_with("material = [{ name = \"(inline)\", ")?.expect("named")),
+        None => {
+            let prefix = format!("material = [{{ name = \"{INLINE_MATERIAL}\", ");
+            Ok(read_with(&prefix)?.expect("named"))
+        }
     }
 }
 

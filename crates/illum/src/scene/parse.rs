@@ -680,14 +680,20 @@ material = "grey"
             ),
             (28, "intensity = [1e39, 20, 30]", "light[0].intensity"),
         ] {
-            let (at, _, got, message) = error_with(line, replacement);
-            assert_eq!(
-                (at, got.as_str()),
-                (line, field),
-                "{replacement}: {message}"
-            );
-            assert!(message.contains("range of f32"), "{replacement}: {message}");
+            refused_at_value(line, replacement, field, "range of f32");
         }
+    }
+
+    /// `replacement` on line `line` of VALID is refused at that line, at
+    /// `field`, with a message that contains `what`.
+    fn refused_at_value(line: usize, replacement: &str, field: &str, what: &str) {
+        let (at, _, got, message) = error_with(line, replacement);
+        assert_eq!(
+            (at, got.as_str()),
+            (line, field),
+            "{replacement}: {message}"
+        );
+        assert!(message.contains(what), "{replacement}: {message}");
     }
 
     #[test]
@@ -717,13 +723,7 @@ material = "grey"
                 "reaches 1.00000026e18",
             ),
         ] {
-            let (at, _, got, message) = error_with(line, replacement);
-            assert_eq!(
-                (at, got.as_str()),
-                (line, field),
-                "{replacement}: {message}"
-            );
-            assert!(message.contains(what), "{replacement}: {message}");
+            refused_at_value(line, replacement, field, what);
         }
     }
 
